@@ -1,0 +1,33 @@
+cmake_minimum_required(VERSION 3.0.2)
+project(omni_nav)
+
+find_package(catkin REQUIRED COMPONENTS dynamic_reconfigure rospy)
+
+catkin_python_setup()
+
+generate_dynamic_reconfigure_options(
+  cfg/PositionController.cfg
+)
+
+catkin_package(
+  CATKIN_DEPENDS dynamic_reconfigure rospy
+)
+
+catkin_install_python(PROGRAMS
+  scripts/pid_controller
+  scripts/simulator
+  scripts/step_experiment
+  DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
+)
+
+install(DIRECTORY launch cfg rviz maps
+  DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
+)
+
+if(CATKIN_ENABLE_TESTING)
+  find_package(rostest REQUIRED)
+  file(GLOB OMNI_NAV_ROSTESTS ${PROJECT_SOURCE_DIR}/test/ros/*.test)
+  foreach(T ${OMNI_NAV_ROSTESTS})
+    add_rostest(${T})
+  endforeach()
+endif()

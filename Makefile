@@ -1,0 +1,75 @@
+# omni_nav: the two commands of the README, `make demo` and `make test`, set up
+# everything on a fresh Debian 12 machine (as root): Debian's ROS Noetic
+# packages, an out-of-tree catkin workspace in .build/, then run.
+SHELL := /bin/bash
+# Debian's ROS is built for /usr/bin/python3: keep /usr/bin ahead of any other python3.
+export PATH := /usr/bin:/bin:/usr/sbin:/sbin:$(PATH)
+PYTHON := /usr/bin/python3
+BUILD := $(CURDIR)/.build
+WS := $(BUILD)/ws
+RESULTS ?= $(CURDIR)/results
+export ROS_HOME := $(BUILD)/ros_home
+export PYTHONDONTWRITEBYTECODE := 1
+ENV := source $(WS)/devel/setup.bash &&
+
+DEBS := ros-core-dev catkin python3-rospy python3-rostest python3-roslaunch python3-rosbag \
+	python3-tf2-ros python3-dynamic-reconfigure libdynamic-reconfigure-config-init-mutex-dev \
+	python3-actionlib python3-move-base-msgs python3-nav-msgs python3-geometry-msgs \
+	python3-sensor-msgs python3-visualization-msgs python3-diagnostic-msgs python3-map-msgs \
+	python3-std-msgs python3-numpy python3-scipy python3-serial python3-yaml python3-pil \
+	python3-matplotlib python3-numba python3-pytest python3-hypothesis flake8 catkin-lint rosbash
+
+.PHONY: all setup debs build test unit lint catkin-lint rostest demo bench clean
+
+all: build
+
+debs:
+	@missing=""; for p in $(DEBS); do dpkg -s $$p >/dev/null 2>&1 || missing="$$missing $$p"; done; \
+	if [ -n "$$missing" ]; then \
+	  echo "== installing Debian packages:$$missing"; \
+	  apt-get update && DEBIAN_FRONTEND=noninteractive apt-get install -y --no-install-recommends $$missing; \
+	fi
+
+build: debs
+	@mkdir -p $(WS)/src $(ROS_HOME)
+	@ln -sfn $(CURDIR) $(WS)/src/omni_nav
+	@cd $(WS) && catkin_make -DPYTHON_EXECUTABLE=$(PYTHON) -DCATKIN_ENABLE_TESTING=ON \
+	  -DCMAKE_BUILD_TYPE=Release > $(BUILD)/catkin_make.log 2>&1 \
+	  || { tail -40 $(BUILD)/catkin_make.log; exit 1; }
+	@echo "== built omni_nav in $(WS)"
+
+setup: build
+
+lint: debs
+	@echo "== flake8"
+	@$(PYTHON) -m flake8 src scripts test bench cfg/*.cfg
+	@echo "flake8: no problems"
+
+catkin-lint: debs
+	@echo "== catkin_lint"
+	@catkin_lint -W1 --strict $(CURDIR) --ignore missing_directory
+
+unit: build
+	@echo "== pytest (no ROS master)"
+	@$(ENV) $(PYTHON) -m pytest -q -p no:cacheprovider test/unit
+
+rostest: build
+	@echo "== rostest (real rosmaster and roslaunch)"
+	@$(ENV) status=0; for t in test/ros/*.test; do \
+	  echo "-- rostest $$t"; \
+	  rostest --text omni_nav $$(basename $$t) > $(BUILD)/$$(basename $$t).log 2>&1; rc=$$?; \
+	  grep -E '^(SUMMARY|RESULT|\s*\* (TESTS|ERRORS|FAILURES))' $(BUILD)/$$(basename $$t).log; \
+	  if [ $$rc -ne 0 ]; then status=1; tail -60 $(BUILD)/$$(basename $$t).log; fi; \
+	done; exit $$status
+
+test: lint catkin-lint unit rostest
+
+demo: build
+	@mkdir -p $(RESULTS)
+	@$(ENV) roslaunch omni_nav demo.launch results_dir:=$(RESULTS)
+
+bench: build
+	@$(ENV) $(PYTHON) bench/run_all.py
+
+clean:
+	rm -rf $(BUILD)

@@ -1,0 +1,15 @@
+<!-- The PID position controller (thesis chapter 5), shared by sim.launch and robot.launch. -->
+<launch>
+  <arg name="robot" default="omni" doc="omni | mecanum: initial gains from cfg/robots/NAME.yaml"/>
+  <arg name="kp" default="" doc="override Kp on x, y and theta; empty = the robot YAML's"/>
+  <arg name="pose_topic" default="pose" doc="PoseStamped pose source (mocap)"/>
+  <node pkg="omni_nav" type="pid_controller" name="pid_controller" output="screen">
+    <param name="robot" value="$(arg robot)"/>
+    <remap from="pose" to="$(arg pose_topic)"/>
+    <group if="$(eval kp != '')">
+      <param name="kp_x" value="$(arg kp)"/>
+      <param name="kp_y" value="$(arg kp)"/>
+      <param name="kp_theta" value="$(arg kp)"/>
+    </group>
+  </node>
+</launch>

@@ -1,0 +1,40 @@
+<?xml version="1.0"?>
+<package format="3">
+  <name>omni_nav</name>
+  <version>0.1.0</version>
+  <description>
+    Position control, path following and obstacle avoidance for 4-wheel
+    omnidirectional platforms (omni wheels at 45 degrees, and mecanum):
+    PID position controller, spatial-horizon intermediate planner, VFH filter,
+    VESC serial driver and an embedded simulator.
+  </description>
+  <maintainer email="omni_nav@example.com">omni_nav developers</maintainer>
+  <license>BSD-3-Clause</license>
+
+  <buildtool_depend>catkin</buildtool_depend>
+  <buildtool_depend condition="$ROS_PYTHON_VERSION == 3">python3-setuptools</buildtool_depend>
+
+  <depend>dynamic_reconfigure</depend>
+  <depend>rospy</depend>
+
+  <exec_depend>tf2_ros</exec_depend>
+  <exec_depend>actionlib</exec_depend>
+  <exec_depend>std_msgs</exec_depend>
+  <exec_depend>geometry_msgs</exec_depend>
+  <exec_depend>nav_msgs</exec_depend>
+  <exec_depend>sensor_msgs</exec_depend>
+  <exec_depend>visualization_msgs</exec_depend>
+  <exec_depend>diagnostic_msgs</exec_depend>
+  <exec_depend>move_base_msgs</exec_depend>
+  <exec_depend>rosbag</exec_depend>
+  <exec_depend>rosgraph_msgs</exec_depend>
+  <exec_depend>python3-numpy</exec_depend>
+  <exec_depend>python3-scipy</exec_depend>
+  <exec_depend>python3-serial</exec_depend>
+  <exec_depend>python3-yaml</exec_depend>
+  <exec_depend>python3-matplotlib</exec_depend>
+
+  <test_depend>rostest</test_depend>
+  <test_depend>python3-pytest</test_depend>
+  <test_depend>python3-hypothesis</test_depend>
+</package>

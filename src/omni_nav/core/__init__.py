@@ -1,0 +1,1 @@
+"""Pure algorithms: stdlib, numpy and scipy only (no rospy, no messages)."""

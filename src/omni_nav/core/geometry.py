@@ -1,0 +1,64 @@
+"""Planar geometry helpers: angle wrapping and world/body rotations.
+
+Thesis eq. 4.9-4.11: the body twist is R(theta)^T times the world twist.
+"""
+import math
+
+import numpy as np
+
+
+def wrap_angle(angle_rad):
+    """Wrap an angle to [-pi, pi)."""
+    return (angle_rad + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def angle_diff(target_rad, current_rad):
+    """Shortest signed angle from ``current_rad`` to ``target_rad``."""
+    return wrap_angle(target_rad - current_rad)
+
+
+def rotation(theta_rad):
+    """3x3 rotation about z (eq. 4.10), acting on (x, y, theta) twists."""
+    c, s = math.cos(theta_rad), math.sin(theta_rad)
+    return np.array([[c, -s, 0.0], [s, c, 0.0], [0.0, 0.0, 1.0]])
+
+
+def world_to_body(twist_world, theta_rad):
+    """World-frame twist (vx, vy, wz) -> body frame (REP 103 base_link)."""
+    return rotation(theta_rad).T @ np.asarray(twist_world, dtype=float)
+
+
+def body_to_world(twist_body, theta_rad):
+    """Body-frame twist (vx, vy, wz) -> world frame."""
+    return rotation(theta_rad) @ np.asarray(twist_body, dtype=float)
+
+
+def yaw_from_quaternion(x, y, z, w):
+    """Yaw (rotation about z) of a unit quaternion."""
+    return math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+
+
+def quaternion_from_yaw(yaw_rad):
+    """(x, y, z, w) of a rotation by ``yaw_rad`` about z."""
+    return (0.0, 0.0, math.sin(yaw_rad / 2.0), math.cos(yaw_rad / 2.0))
+
+
+class Pose2D(tuple):
+    """Immutable planar pose (x [m], y [m], theta [rad])."""
+
+    __slots__ = ()
+
+    def __new__(cls, x, y, theta):
+        return super().__new__(cls, (float(x), float(y), float(theta)))
+
+    x = property(lambda self: self[0])
+    y = property(lambda self: self[1])
+    theta = property(lambda self: self[2])
+
+    def is_finite(self):
+        """True when no coordinate is NaN or infinite."""
+        return all(math.isfinite(v) for v in self)
+
+    def distance_to(self, other):
+        """Euclidean distance between the positions [m]."""
+        return math.hypot(other[0] - self[0], other[1] - self[1])

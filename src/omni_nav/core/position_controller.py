@@ -1,0 +1,210 @@
+"""Position controller: three PIDs on x, y, theta in the map frame (chapter 5).
+
+Recipe of one update (100 Hz in the node):
+1. error = set-point - pose, theta error on the shortest angle;
+2. x/y error saturation of Algorithm 5.1 (keeps the error direction);
+3. one PID per axis -> world velocity;
+4. output saturation: 1.2 m/s on the linear vector (or per axis) and 1.2 rad/s,
+   fed back to the PIDs for back-calculation anti-windup;
+5. rotation into base_link (eq. 4.9-4.11);
+6. waypoint advance inside 0.05 m / 0.05 rad; zero command and PID reset at
+   the last one.
+The double navigation of section 5.2.3 ("differential" mode) faces the
+set-point and drives forward only until it is within a switch distance.
+"""
+import math
+import threading
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from omni_nav.core.geometry import Pose2D, angle_diff, body_to_world, world_to_body
+from omni_nav.core.pid import PID, PIDGains
+
+IDLE = 'idle'
+MOVING = 'moving'
+REACHED = 'reached'
+
+SATURATION_MODES = ('vector', 'per_axis')
+NAVIGATION_MODES = ('omni', 'differential')
+
+
+@dataclass(frozen=True)
+class ControllerParams:
+    """Every gain, limit and tolerance of the position controller."""
+
+    kp: tuple = (2.0, 2.0, 2.0)            # x, y, theta
+    ki: tuple = (0.0, 0.0, 0.0)
+    kd: tuple = (0.0, 0.0, 0.0)
+    n_filter: float = 10.0                 # derivative filter N (eq. 5.9)
+    max_linear_m_s: float = 1.2            # output saturation, linear
+    max_angular_rad_s: float = 1.2         # output saturation, angular
+    error_saturation_m: float = 0.5        # Algorithm 5.1 e_max; 0 disables
+    saturation_mode: str = 'vector'        # 'vector' (norm) or 'per_axis'
+    xy_tolerance_m: float = 0.05           # waypoint reached [m]
+    yaw_tolerance_rad: float = 0.05        # waypoint reached [rad]
+    navigation_mode: str = 'omni'          # 'omni' or 'differential'
+    switch_distance_m: float = 0.3         # differential -> omni distance [m]
+
+    def validate(self):
+        """Return self, or raise ValueError naming the first bad value."""
+        for name in ('kp', 'ki', 'kd'):
+            if len(getattr(self, name)) != 3:
+                raise ValueError('%s needs three values (x, y, theta)' % name)
+        for axis in range(3):
+            self.gains(axis).validate()
+        positive = ('max_linear_m_s', 'max_angular_rad_s', 'xy_tolerance_m', 'yaw_tolerance_rad')
+        for name in positive:
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value > 0):
+                raise ValueError('%s must be a positive number, got %r' % (name, value))
+        for name in ('error_saturation_m', 'switch_distance_m'):
+            value = getattr(self, name)
+            if not (math.isfinite(value) and value >= 0):
+                raise ValueError('%s must be >= 0, got %r' % (name, value))
+        if self.saturation_mode not in SATURATION_MODES:
+            raise ValueError('saturation_mode must be one of %s' % (SATURATION_MODES,))
+        if self.navigation_mode not in NAVIGATION_MODES:
+            raise ValueError('navigation_mode must be one of %s' % (NAVIGATION_MODES,))
+        if self.navigation_mode == 'differential' and self.switch_distance_m < self.xy_tolerance_m:
+            raise ValueError('switch_distance_m (%g) must be >= xy_tolerance_m (%g) in '
+                             'differential mode, or the final heading is never controlled'
+                             % (self.switch_distance_m, self.xy_tolerance_m))
+        return self
+
+    def gains(self, axis):
+        """PID gains of axis 0 (x), 1 (y) or 2 (theta)."""
+        limit = self.max_angular_rad_s if axis == 2 else self.max_linear_m_s
+        return PIDGains(float(self.kp[axis]), float(self.ki[axis]), float(self.kd[axis]),
+                        float(self.n_filter), float(limit))
+
+    def with_values(self, **changes):
+        """A validated copy with ``changes`` applied."""
+        return replace(self, **changes).validate()
+
+
+def saturate_error(ex, ey, e_max):
+    """Algorithm 5.1: clip the larger of |ex|, |ey| to e_max, keep the ratio."""
+    if e_max <= 0 or (abs(ex) <= e_max and abs(ey) <= e_max):
+        return ex, ey
+    if abs(ex) > abs(ey):
+        return math.copysign(e_max, ex), math.copysign(e_max * abs(ey / ex), ey)
+    return math.copysign(e_max * abs(ex / ey), ex), math.copysign(e_max, ey)
+
+
+def saturate_linear(vx, vy, limit, mode):
+    """Limit the linear velocity on its norm ('vector') or per axis."""
+    if mode == 'per_axis':
+        return max(-limit, min(limit, vx)), max(-limit, min(limit, vy))
+    norm = math.hypot(vx, vy)
+    if norm <= limit:
+        return vx, vy
+    return vx * limit / norm, vy * limit / norm
+
+
+@dataclass(frozen=True)
+class ControlOutput:
+    """One controller update: body command, world command, status, errors."""
+
+    cmd_body: np.ndarray       # (vx, vy, wz) in base_link
+    cmd_world: np.ndarray      # (vx, vy, wz) in map
+    status: str
+    error: tuple               # (ex, ey, etheta) to the active set-point
+    waypoint_index: int
+
+
+class PositionController:
+    """Waypoint-following position controller; time comes from the caller."""
+
+    def __init__(self, params=None):
+        self._lock = threading.Lock()
+        self.params = (params or ControllerParams()).validate()
+        self.pids = [PID(self.params.gains(axis)) for axis in range(3)]
+        self.waypoints = []
+        self.index = 0
+        self.status = IDLE
+
+    def set_params(self, params):
+        """Swap in validated parameters (dynamic_reconfigure); keeps state."""
+        params.validate()
+        with self._lock:
+            self.params = params
+            for axis, pid in enumerate(self.pids):
+                pid.set_gains(params.gains(axis))
+
+    def set_waypoints(self, waypoints):
+        """Follow ``waypoints`` (Pose2D list) from the first; empty list stops."""
+        poses = [Pose2D(*w) for w in waypoints]
+        for pose in poses:
+            if not pose.is_finite():
+                raise ValueError('waypoint %r is not finite' % (pose,))
+        with self._lock:
+            if self.status != MOVING:
+                self._reset_pids()
+            self.waypoints = poses
+            self.index = 0
+            self.status = MOVING if poses else IDLE
+
+    def set_goal(self, pose):
+        """Replace the target by a single set-point (keeps integrators if moving)."""
+        self.set_waypoints([pose])
+
+    def stop(self):
+        """Forget the waypoints and reset the PIDs."""
+        with self._lock:
+            self.waypoints = []
+            self.index = 0
+            self.status = IDLE
+            self._reset_pids()
+
+    def _reset_pids(self):
+        for pid in self.pids:
+            pid.reset()
+
+    @property
+    def active_waypoint(self):
+        """The set-point being approached, or None."""
+        if self.status != MOVING:
+            return None
+        return self.waypoints[self.index]
+
+    def update(self, pose, dt):
+        """One control step from ``pose`` (x, y, theta) after ``dt`` seconds."""
+        pose = Pose2D(*pose)
+        if not pose.is_finite():
+            raise ValueError('pose %r is not finite' % (pose,))
+        with self._lock:
+            return self._update(pose, dt)
+
+    def _update(self, pose, dt):
+        p = self.params
+        if self.status != MOVING:
+            return self._output(np.zeros(3), pose, (0.0, 0.0, 0.0))
+        target = self.waypoints[self.index]
+        ex, ey = target.x - pose.x, target.y - pose.y
+        etheta = angle_diff(target.theta, pose.theta)
+        if math.hypot(ex, ey) <= p.xy_tolerance_m and abs(etheta) <= p.yaw_tolerance_rad:
+            if self.index + 1 < len(self.waypoints):
+                self.index += 1
+                return self._update(pose, dt)
+            self.status = REACHED
+            self._reset_pids()
+            return self._output(np.zeros(3), pose, (ex, ey, etheta))
+        differential = (p.navigation_mode == 'differential'
+                        and math.hypot(ex, ey) > p.switch_distance_m)
+        heading_error = angle_diff(math.atan2(ey, ex), pose.theta) if differential else etheta
+        sx, sy = saturate_error(ex, ey, p.error_saturation_m)
+        raw = [self.pids[0].compute(sx, dt), self.pids[1].compute(sy, dt),
+               self.pids[2].compute(heading_error, dt)]
+        vx, vy = saturate_linear(raw[0], raw[1], p.max_linear_m_s, p.saturation_mode)
+        wz = max(-p.max_angular_rad_s, min(p.max_angular_rad_s, raw[2]))
+        for pid, applied in zip(self.pids, (vx, vy, wz)):
+            pid.track(applied)
+        cmd_body = world_to_body((vx, vy, wz), pose.theta)
+        if differential:
+            cmd_body = np.array([max(0.0, cmd_body[0]), 0.0, cmd_body[2]])
+        return self._output(cmd_body, pose, (ex, ey, etheta))
+
+    def _output(self, cmd_body, pose, error):
+        cmd_world = body_to_world(cmd_body, pose.theta)
+        return ControlOutput(cmd_body, cmd_world, self.status, error, self.index)

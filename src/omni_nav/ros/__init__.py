@@ -1,0 +1,1 @@
+"""rospy glue: message conversions, parameters and one module per node."""

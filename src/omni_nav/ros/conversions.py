@@ -1,0 +1,91 @@
+"""All message <-> core-type conversions of omni_nav, in one place."""
+import math
+
+from geometry_msgs.msg import PoseStamped, Quaternion, Twist, TransformStamped
+from nav_msgs.msg import Odometry, Path
+
+from omni_nav.core.geometry import Pose2D, quaternion_from_yaw, yaw_from_quaternion
+
+
+def pose2d_from_pose(pose):
+    """geometry_msgs/Pose -> Pose2D (yaw from the quaternion)."""
+    q = pose.orientation
+    return Pose2D(pose.position.x, pose.position.y, yaw_from_quaternion(q.x, q.y, q.z, q.w))
+
+
+def pose2d_from_msg(msg):
+    """(frame_id, Pose2D) from a PoseStamped or an Odometry message."""
+    if isinstance(msg, Odometry):
+        return msg.header.frame_id, pose2d_from_pose(msg.pose.pose)
+    return msg.header.frame_id, pose2d_from_pose(msg.pose)
+
+
+def quaternion_msg(yaw_rad):
+    """geometry_msgs/Quaternion of a rotation about z."""
+    return Quaternion(*quaternion_from_yaw(yaw_rad))
+
+
+def pose_stamped(pose, frame_id, stamp):
+    """Pose2D -> geometry_msgs/PoseStamped."""
+    msg = PoseStamped()
+    msg.header.frame_id = frame_id
+    msg.header.stamp = stamp
+    msg.pose.position.x, msg.pose.position.y = pose[0], pose[1]
+    msg.pose.orientation = quaternion_msg(pose[2])
+    return msg
+
+
+def twist_msg(twist):
+    """(vx, vy, wz) -> geometry_msgs/Twist."""
+    msg = Twist()
+    msg.linear.x, msg.linear.y, msg.angular.z = (float(v) for v in twist)
+    return msg
+
+
+def twist_from_msg(msg):
+    """geometry_msgs/Twist -> (vx, vy, wz)."""
+    return (msg.linear.x, msg.linear.y, msg.angular.z)
+
+
+def twist_is_finite(msg):
+    """True if every field of a Twist is finite."""
+    values = (msg.linear.x, msg.linear.y, msg.linear.z,
+              msg.angular.x, msg.angular.y, msg.angular.z)
+    return all(math.isfinite(v) for v in values)
+
+
+def path_msg(poses, frame_id, stamp):
+    """Iterable of Pose2D -> nav_msgs/Path."""
+    msg = Path()
+    msg.header.frame_id = frame_id
+    msg.header.stamp = stamp
+    msg.poses = [pose_stamped(p, frame_id, stamp) for p in poses]
+    return msg
+
+
+def poses_from_path(msg):
+    """nav_msgs/Path -> list of Pose2D."""
+    return [pose2d_from_pose(p.pose) for p in msg.poses]
+
+
+def transform_msg(pose, parent, child, stamp, z=0.0):
+    """Pose2D of ``child`` in ``parent`` -> geometry_msgs/TransformStamped."""
+    msg = TransformStamped()
+    msg.header.frame_id = parent
+    msg.header.stamp = stamp
+    msg.child_frame_id = child
+    msg.transform.translation.x, msg.transform.translation.y = pose[0], pose[1]
+    msg.transform.translation.z = z
+    msg.transform.rotation = quaternion_msg(pose[2])
+    return msg
+
+
+def odometry_msg(pose, twist_body, frame_id, child_frame_id, stamp):
+    """Pose2D and body twist -> nav_msgs/Odometry (twist in child frame)."""
+    msg = Odometry()
+    msg.header.frame_id = frame_id
+    msg.header.stamp = stamp
+    msg.child_frame_id = child_frame_id
+    msg.pose.pose = pose_stamped(pose, frame_id, stamp).pose
+    msg.twist.twist = twist_msg(twist_body)
+    return msg

@@ -1,0 +1,55 @@
+"""Reading and checking node parameters with messages a user can act on."""
+import math
+
+import rospy
+
+
+class ParamError(ValueError):
+    """A ROS parameter is missing or has an unusable value."""
+
+
+def get_float(name, default, minimum=None, maximum=None):
+    """Private float parameter ``~name``, range-checked."""
+    value = rospy.get_param('~' + name, default)
+    try:
+        value = float(value)
+    except (TypeError, ValueError):
+        raise ParamError('~%s must be a number, got %r' % (name, value)) from None
+    if not math.isfinite(value):
+        raise ParamError('~%s must be finite, got %r' % (name, value))
+    if minimum is not None and value < minimum:
+        raise ParamError('~%s must be >= %g, got %g' % (name, minimum, value))
+    if maximum is not None and value > maximum:
+        raise ParamError('~%s must be <= %g, got %g' % (name, maximum, value))
+    return value
+
+
+def get_floats(name, default, length):
+    """Private parameter ``~name`` holding ``length`` finite numbers."""
+    value = rospy.get_param('~' + name, default)
+    try:
+        values = [float(v) for v in value]
+    except (TypeError, ValueError):
+        raise ParamError('~%s must be a list of %d numbers, got %r' % (name, length, value)) from None
+    if len(values) != length or not all(math.isfinite(v) for v in values):
+        raise ParamError('~%s must be %d finite numbers, got %r' % (name, length, value))
+    return values
+
+
+def get_choice(name, default, choices):
+    """Private string parameter ``~name`` that must be one of ``choices``."""
+    value = str(rospy.get_param('~' + name, default))
+    if value not in choices:
+        raise ParamError('~%s must be one of %s, got %r' % (name, ', '.join(choices), value))
+    return value
+
+
+def run_node(name, factory):
+    """init_node, build the node with ``factory()``, spin; exit cleanly on errors."""
+    rospy.init_node(name)
+    try:
+        factory()
+    except (ParamError, ValueError, OSError) as err:
+        rospy.logfatal('%s: %s', rospy.get_name(), err)
+        raise SystemExit(2)
+    rospy.spin()

@@ -1,0 +1,1 @@
+"""Pure simulation: plant, worlds, lidar, headless scenario runner (no ROS)."""

@@ -1,0 +1,1 @@
+"""Command-line tools, reports and plots (no ROS in the analysis code)."""

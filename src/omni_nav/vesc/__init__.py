@@ -1,0 +1,1 @@
+"""VESC protocol codec, serial transport and emulator (no ROS)."""
