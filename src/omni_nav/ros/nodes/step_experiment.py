@@ -24,6 +24,7 @@ from std_msgs.msg import String
 from omni_nav.core.thesis_experiments import EXPERIMENTS
 from omni_nav.ros import conversions as conv
 from omni_nav.ros.params import ParamError, get_float
+from omni_nav.ros.waiting import wait_until
 from omni_nav.tools.step_analysis import axis_metrics, comparison_table, plot_step
 
 
@@ -57,11 +58,8 @@ class StepExperiment:
         self.status = msg.data
 
     def wait_for(self, condition, timeout, what):
-        deadline = rospy.get_time() + timeout
-        while not rospy.is_shutdown() and not condition():
-            if rospy.get_time() > deadline:
-                raise RuntimeError('timed out after %.0f s waiting for %s' % (timeout, what))
-            rospy.sleep(0.01)
+        if not wait_until(condition, timeout, poll_s=0.01):
+            raise RuntimeError('timed out after %.0f s waiting for %s' % (timeout, what))
 
     def run(self):
         exp = self.experiment

@@ -1,0 +1,31 @@
+"""Shared header and timing helpers of the benchmarks."""
+import datetime
+import os
+import platform
+import statistics
+import subprocess
+import time
+
+
+def header(title):
+    """Machine, date and commit, printed above every benchmark's figures."""
+    try:
+        commit = subprocess.run(['git', 'rev-parse', '--short', 'HEAD'], capture_output=True, text=True,
+                                cwd=os.path.dirname(os.path.abspath(__file__)), check=False).stdout.strip()
+    except OSError:
+        commit = 'unknown'
+    cpu = platform.processor() or platform.machine()
+    return '\n## %s\n\n%s, %d cores, Python %s, %s UTC, commit %s\n' % (
+        title, cpu, os.cpu_count(), platform.python_version(),
+        datetime.datetime.utcnow().strftime('%Y-%m-%d %H:%M'), commit or 'unknown')
+
+
+def median_time(func, number, repeat=7):
+    """Median over ``repeat`` runs of the mean time of ``number`` calls [s]."""
+    samples = []
+    for _ in range(repeat):
+        start = time.perf_counter()
+        for _ in range(number):
+            func()
+        samples.append((time.perf_counter() - start) / number)
+    return statistics.median(samples)

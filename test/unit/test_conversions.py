@@ -1,0 +1,43 @@
+"""Message <-> core conversions, without a master."""
+import math
+
+import pytest
+import rospy
+from geometry_msgs.msg import Twist
+
+from omni_nav.core.geometry import Pose2D
+from omni_nav.ros import conversions as conv
+
+
+def test_pose_round_trip():
+    pose = Pose2D(1.5, -2.0, 2.9)
+    msg = conv.pose_stamped(pose, 'map', rospy.Time(3, 0))
+    frame, back = conv.pose2d_from_msg(msg)
+    assert frame == 'map'
+    assert back == pytest.approx(pose)
+
+
+def test_odometry_is_accepted_as_pose():
+    odom = conv.odometry_msg((0.3, 0.4, -1.0), (0.1, 0.2, 0.3), 'map', 'base_link', rospy.Time(1))
+    frame, pose = conv.pose2d_from_msg(odom)
+    assert frame == 'map' and pose == pytest.approx((0.3, 0.4, -1.0))
+    assert conv.twist_from_msg(odom.twist.twist) == pytest.approx((0.1, 0.2, 0.3))
+
+
+def test_path_round_trip():
+    poses = [Pose2D(0, 0, 0), Pose2D(1, 2, math.pi / 2)]
+    msg = conv.path_msg(poses, 'map', rospy.Time(0))
+    assert conv.poses_from_path(msg) == [pytest.approx(p) for p in poses]
+
+
+def test_twist_finiteness():
+    msg = Twist()
+    assert conv.twist_is_finite(msg)
+    msg.angular.z = math.nan
+    assert not conv.twist_is_finite(msg)
+
+
+def test_transform():
+    tf = conv.transform_msg((1.0, 2.0, math.pi), 'map', 'base_link', rospy.Time(0))
+    assert tf.child_frame_id == 'base_link'
+    assert abs(tf.transform.rotation.z) == pytest.approx(1.0)
