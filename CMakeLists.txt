@@ -14,13 +14,14 @@ catkin_package(
 )
 
 catkin_install_python(PROGRAMS
+  scripts/map_server
   scripts/pid_controller
   scripts/simulator
   scripts/step_experiment
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 
-install(DIRECTORY launch cfg rviz maps
+install(DIRECTORY cfg launch maps rviz
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
 )
 

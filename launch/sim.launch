@@ -2,13 +2,16 @@
      roslaunch omni_nav sim.launch robot:=mecanum rviz:=true -->
 <launch>
   <arg name="robot" default="omni" doc="omni | mecanum (cfg/robots/NAME.yaml)"/>
+  <arg name="world" default="arena" doc="maps/world_NAME.yaml: arena | single_obstacle | u_shape | s_shape"/>
+  <arg name="world_file" default="$(find omni_nav)/maps/world_$(arg world).yaml" doc="or any world YAML"/>
   <arg name="model_set" default="" doc="black-box parameter set of the robot YAML; empty = its default"/>
-  <arg name="x" default="0.0" doc="initial pose x [m]"/>
-  <arg name="y" default="0.0" doc="initial pose y [m]"/>
-  <arg name="yaw" default="0.0" doc="initial heading [rad]"/>
+  <arg name="initial_pose" default="" doc="'[x, y, yaw]'; empty = the world's start"/>
   <arg name="use_sim_time" default="true" doc="the simulator publishes /clock"/>
   <arg name="rate_factor" default="1.0" doc="real-time factor with use_sim_time"/>
   <arg name="pose_noise" default="0.0" doc="mocap noise std on x and y [m] (theta: the same in rad)"/>
+  <arg name="pose_drop_prob" default="0.0" doc="chance of losing one mocap sample"/>
+  <arg name="scan_drop_prob" default="0.0" doc="chance of losing one scan"/>
+  <arg name="latency" default="0.0" doc="delay of pose and scan [s]"/>
   <arg name="rviz" default="false" doc="open RViz with rviz/omni_nav.rviz"/>
   <arg name="kp" default="" doc="override Kp on x, y and theta; empty = the robot YAML's"/>
 
@@ -17,10 +20,17 @@
   <node pkg="omni_nav" type="simulator" name="simulator" output="screen" required="true">
     <param name="robot" value="$(arg robot)"/>
     <param name="model_set" value="$(arg model_set)" if="$(eval model_set != '')"/>
-    <rosparam param="initial_pose" subst_value="true">[$(arg x), $(arg y), $(arg yaw)]</rosparam>
+    <param name="world" value="$(arg world_file)"/>
+    <rosparam if="$(eval initial_pose != '')" param="initial_pose" subst_value="true">$(arg initial_pose)</rosparam>
     <param name="rate_factor" value="$(arg rate_factor)"/>
     <rosparam param="pose_noise_std" subst_value="true">[$(arg pose_noise), $(arg pose_noise), $(arg pose_noise)]</rosparam>
+    <param name="pose_drop_prob" value="$(arg pose_drop_prob)"/>
+    <param name="scan_drop_prob" value="$(arg scan_drop_prob)"/>
+    <param name="latency" value="$(arg latency)"/>
   </node>
+
+  <node pkg="omni_nav" type="map_server" name="map_server" args="$(arg world_file)" output="screen"
+        required="true"/>
 
   <include file="$(find omni_nav)/launch/controller.launch">
     <arg name="robot" value="$(arg robot)"/>

@@ -1,10 +1,13 @@
 """All message <-> core-type conversions of omni_nav, in one place."""
 import math
 
-from geometry_msgs.msg import PoseStamped, Quaternion, Twist, TransformStamped
-from nav_msgs.msg import Odometry, Path
+import numpy as np
+from geometry_msgs.msg import PoseStamped, Quaternion, TransformStamped, Twist
+from nav_msgs.msg import MapMetaData, OccupancyGrid, Odometry, Path
+from sensor_msgs.msg import LaserScan
 
 from omni_nav.core.geometry import Pose2D, quaternion_from_yaw, yaw_from_quaternion
+from omni_nav.core.grid_map import GridMap
 
 
 def pose2d_from_pose(pose):
@@ -88,4 +91,47 @@ def odometry_msg(pose, twist_body, frame_id, child_frame_id, stamp):
     msg.child_frame_id = child_frame_id
     msg.pose.pose = pose_stamped(pose, frame_id, stamp).pose
     msg.twist.twist = twist_msg(twist_body)
+    return msg
+
+
+def occupancy_grid_msg(grid, frame_id, stamp):
+    """GridMap -> nav_msgs/OccupancyGrid (data in row-major order, row 0 at the origin)."""
+    msg = OccupancyGrid()
+    msg.header.frame_id = frame_id
+    msg.header.stamp = stamp
+    msg.info = map_metadata_msg(grid, stamp)
+    msg.data = grid.data.astype(np.int8).ravel().tolist()
+    return msg
+
+
+def map_metadata_msg(grid, stamp):
+    """GridMap -> nav_msgs/MapMetaData."""
+    info = MapMetaData()
+    info.map_load_time = stamp
+    info.resolution = grid.resolution
+    info.width, info.height = grid.width, grid.height
+    info.origin.position.x, info.origin.position.y = grid.origin[0], grid.origin[1]
+    info.origin.orientation = quaternion_msg(grid.origin[2])
+    return info
+
+
+def grid_from_msg(msg):
+    """nav_msgs/OccupancyGrid -> GridMap (origin yaw ignored, as costmap_2d does)."""
+    info = msg.info
+    data = np.asarray(msg.data, dtype=np.int8).reshape((info.height, info.width))
+    yaw = pose2d_from_pose(info.origin).theta
+    return GridMap(data, info.resolution, (info.origin.position.x, info.origin.position.y, yaw))
+
+
+def laser_scan_msg(ranges, spec, frame_id, stamp):
+    """Ranges and a LidarSpec -> sensor_msgs/LaserScan."""
+    msg = LaserScan()
+    msg.header.frame_id = frame_id
+    msg.header.stamp = stamp
+    msg.angle_min, msg.angle_max = spec.angle_min, spec.angle_max
+    msg.angle_increment = spec.angle_increment
+    msg.scan_time = 1.0 / spec.rate_hz
+    msg.time_increment = msg.scan_time / spec.beams
+    msg.range_min, msg.range_max = spec.range_min, spec.range_max
+    msg.ranges = np.asarray(ranges, dtype=np.float32).tolist()
     return msg

@@ -1,26 +1,35 @@
-"""simulator node: the black-box plant of the chosen robot as a mocap source.
+"""simulator node: the robot, its mocap and its lidar in a simulated world.
 
-Integrates ``cmd_vel`` (base_link twist) through the model of thesis section
-4.2 and publishes what OptiTrack would: the pose at 120 Hz, plus tf
-map -> base_link.  With ``/use_sim_time`` it owns the clock: it publishes
-``/clock`` and runs at ``~rate_factor`` times real time.
+Integrates ``cmd_vel`` (base_link twist) through the black-box model of
+thesis section 4.2 and publishes what OptiTrack and a YDLIDAR G4 would: the
+pose at 120 Hz, a LaserScan at 7 Hz ray-cast against the world (static map
+plus unmapped obstacles), tf map -> base_link -> laser.  The footprint is
+checked against the world; collisions are published and logged.  With
+``/use_sim_time`` it owns the clock: it publishes ``/clock`` and runs at
+``~rate_factor`` times real time.
 
 | parameter | default | meaning |
 |---|---|---|
 | ~robot | omni | robot YAML in cfg/robots (or a path) |
 | ~model_set | (robot default) | black-box parameter set of the robot YAML |
-| ~initial_pose | [0, 0, 0] | x [m], y [m], theta [rad] |
+| ~world | (none) | world YAML (maps/world_*.yaml); none = free space, no scan |
+| ~initial_pose | world start or [0, 0, 0] | x [m], y [m], theta [rad] |
 | ~pose_rate | 120.0 | mocap rate [Hz] |
+| ~scan_rate | 7.0 | lidar rate [Hz] |
 | ~clock_rate | 600.0 | simulation step and /clock rate [Hz], a multiple of pose_rate |
 | ~rate_factor | 1.0 | real-time factor (sim time only) |
 | ~pose_noise_std | [0, 0, 0] | Gaussian mocap noise [m, m, rad] |
+| ~pose_drop_prob, ~scan_drop_prob | 0.0 | chance of losing one sample |
+| ~pose_outages | [] | [[start_s, duration_s], ...] without mocap |
+| ~latency | 0.0 | delay of pose and scan [s] |
 | ~cmd_timeout | 0.5 | no cmd_vel for this long [s] -> the plant is commanded zero |
-| ~frame_id, ~base_frame | map, base_link | frames of the pose and tf |
+| ~frame_id, ~base_frame, ~laser_frame | map, base_link, laser | frames |
 
 Topics: subscribes ``cmd_vel`` (Twist), ``initialpose``
 (PoseWithCovarianceStamped, teleports the robot); publishes ``pose``
-(PoseStamped), ``~ground_truth`` (Odometry, noise-free, with velocity),
-tf, and ``/clock`` in sim time.
+(PoseStamped), ``scan`` (LaserScan), ``~ground_truth`` (Odometry, noise-free),
+``~collision`` (std_msgs/Bool, latched), ``~world_map`` (OccupancyGrid of
+everything the lidar can see, latched), tf, and ``/clock`` in sim time.
 """
 import threading
 import time
@@ -29,44 +38,82 @@ import numpy as np
 import rospy
 import tf2_ros
 from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped, Twist
-from nav_msgs.msg import Odometry
+from nav_msgs.msg import OccupancyGrid, Odometry
 from rosgraph_msgs.msg import Clock
+from sensor_msgs.msg import LaserScan
+from std_msgs.msg import Bool
 
-from omni_nav.core.geometry import Pose2D
 from omni_nav.core.robot import load_robot
 from omni_nav.ros import conversions as conv
 from omni_nav.ros.params import ParamError, get_float, get_floats, run_node
-from omni_nav.sim.plant import BlackBoxPlant
+from omni_nav.sim.faults import DelayLine, Faults
+from omni_nav.sim.lidar import LidarSpec
+from omni_nav.sim.simulation import Simulation
+from omni_nav.sim.world import load_world
+
+
+def faults_from_params():
+    """Fault knobs from the private parameters."""
+    outages = rospy.get_param('~pose_outages', [])
+    try:
+        faults = Faults(pose_noise_std=tuple(get_floats('pose_noise_std', [0.0, 0.0, 0.0], 3)),
+                        pose_drop_prob=get_float('pose_drop_prob', 0.0),
+                        pose_outages=tuple(tuple(map(float, o)) for o in outages),
+                        scan_drop_prob=get_float('scan_drop_prob', 0.0),
+                        latency_s=get_float('latency', 0.0))
+        return faults.validate()
+    except (TypeError, ValueError) as err:
+        raise ParamError('fault parameters: %s' % err) from None
 
 
 class SimulatorNode:
-    """Owns the plant and the simulation loop thread."""
+    """Owns the Simulation and the loop thread that drives it."""
 
     def __init__(self):
         robot = load_robot(rospy.get_param('~robot', 'omni'), rospy.get_param('~model_set', None))
-        self.plant = BlackBoxPlant(robot.model, get_floats('initial_pose', [0.0, 0.0, 0.0], 3))
+        world_file = rospy.get_param('~world', '')
+        world = load_world(world_file) if world_file else None
+        default_start = list(world.start) if world is not None and world.start else [0.0, 0.0, 0.0]
+        start = get_floats('initial_pose', default_start, 3)
         self.pose_rate = get_float('pose_rate', 120.0, minimum=1.0)
+        self.scan_period = 1.0 / get_float('scan_rate', 7.0, minimum=0.1)
         clock_rate = get_float('clock_rate', 600.0, minimum=self.pose_rate)
         self.substeps = max(1, int(round(clock_rate / self.pose_rate)))
         self.step_s = 1.0 / (self.pose_rate * self.substeps)
         self.rate_factor = get_float('rate_factor', 1.0, minimum=0.01, maximum=100.0)
-        self.noise = np.array(get_floats('pose_noise_std', [0.0, 0.0, 0.0], 3))
-        if (self.noise < 0).any():
-            raise ParamError('~pose_noise_std must be >= 0')
         self.cmd_timeout = get_float('cmd_timeout', 0.5, minimum=0.0)
         self.frame_id = rospy.get_param('~frame_id', 'map')
         self.base_frame = rospy.get_param('~base_frame', 'base_link')
+        self.laser_frame = rospy.get_param('~laser_frame', 'laser')
         self.sim_time = bool(rospy.get_param('/use_sim_time', False))
-        self.rng = np.random.default_rng(int(rospy.get_param('~seed', 0)))
+        faults = faults_from_params()
+        self.lidar_spec = LidarSpec(rate_hz=1.0 / self.scan_period)
+        self.sim = Simulation(robot, start, world, self.lidar_spec, faults,
+                              seed=int(rospy.get_param('~seed', 0)))
+        self.delay = DelayLine(faults.latency_s)
         self.lock = threading.Lock()
         self.cmd = np.zeros(3)
         self.cmd_elapsed = 0.0    # simulated seconds since the last cmd_vel
         self.pose_pub = rospy.Publisher('pose', PoseStamped, queue_size=10)
+        self.scan_pub = rospy.Publisher('scan', LaserScan, queue_size=2)
         self.truth_pub = rospy.Publisher('~ground_truth', Odometry, queue_size=10)
+        self.collision_pub = rospy.Publisher('~collision', Bool, queue_size=1, latch=True)
+        self.collision_pub.publish(Bool(data=False))
+        self.collision_published = False
         self.clock_pub = rospy.Publisher('/clock', Clock, queue_size=10) if self.sim_time else None
         self.tf = tf2_ros.TransformBroadcaster()
+        self.static_tf = tf2_ros.StaticTransformBroadcaster()
+        lx, ly, lz, lyaw = robot.laser_pose
+        self.static_tf.sendTransform(conv.transform_msg((lx, ly, lyaw), self.base_frame, self.laser_frame,
+                                                        rospy.Time(0), z=lz))
+        if world is not None:
+            rospy.Publisher('~world_map', OccupancyGrid, queue_size=1, latch=True).publish(
+                conv.occupancy_grid_msg(world.truth, self.frame_id, rospy.Time(0)))
         rospy.Subscriber('cmd_vel', Twist, self.on_cmd_vel, queue_size=10)
         rospy.Subscriber('initialpose', PoseWithCovarianceStamped, self.on_initial_pose, queue_size=1)
+        rospy.loginfo('simulator: %s robot (%s model) in %s at %s, %s', robot.name, robot.model_name,
+                      world.name if world else 'free space', start,
+                      'sim time x%.2f' % self.rate_factor if self.sim_time else 'wall time')
         self.thread = threading.Thread(target=self.loop, name='sim_loop', daemon=True)
         self.thread.start()
 
@@ -84,47 +131,68 @@ class SimulatorNode:
             rospy.logwarn('simulator: ignoring non-finite initial pose')
             return
         with self.lock:
-            self.plant.reset(pose)
+            self.sim.teleport(pose)
         rospy.loginfo('simulator: robot moved to (%.3f, %.3f, %.3f)', *pose)
 
     def loop(self):
         try:
             self._loop()
-        except rospy.ROSException:
-            if not rospy.is_shutdown():
+        except rospy.ROSException as err:
+            # Publishers close before is_shutdown() turns true during shutdown.
+            if 'closed topic' not in str(err):
                 raise
 
     def _loop(self):
-        sim_s = rospy.get_time() if not self.sim_time else 0.0
         wall0 = time.monotonic()
+        t0 = 0.0 if self.sim_time else rospy.get_time()
         step = 0
+        next_scan = 0.0
         while not rospy.is_shutdown():
             with self.lock:
                 if self.cmd_elapsed > self.cmd_timeout:
                     self.cmd[:] = 0.0
-                self.plant.step(self.cmd, self.step_s)
+                self.sim.advance(self.cmd, self.step_s)
                 self.cmd_elapsed += self.step_s
-                pose, vel = self.plant.pose, self.plant.velocity_body
             step += 1
+            sim_s = step * self.step_s
+            now = t0 + sim_s
             if self.sim_time:
-                sim_s = step * self.step_s
-                self.clock_pub.publish(Clock(clock=rospy.Time.from_sec(sim_s)))
-                stamp = rospy.Time.from_sec(sim_s)
-                wait = wall0 + sim_s / self.rate_factor - time.monotonic()
-            else:
-                stamp = rospy.Time.now()
-                wait = wall0 + step * self.step_s - time.monotonic()
+                self.clock_pub.publish(Clock(clock=rospy.Time.from_sec(now)))
             if step % self.substeps == 0:
-                self.publish(pose, vel, stamp)
+                self.sample_pose(now)
+            if sim_s >= next_scan:
+                next_scan += self.scan_period
+                ranges = self.sim.scan()
+                if ranges is not None:
+                    self.delay.push(now, ('scan', ranges))
+            for captured, (kind, item) in self.delay.pop_ready(now):
+                self.publish(kind, item, rospy.Time.from_sec(captured))
+            wait = wall0 + sim_s / (self.rate_factor if self.sim_time else 1.0) - time.monotonic()
             if wait > 0:
                 time.sleep(wait)
 
-    def publish(self, pose, vel, stamp):
-        measured = Pose2D(*(np.array(pose) + self.rng.normal(0.0, self.noise))) \
-            if self.noise.any() else pose
-        self.pose_pub.publish(conv.pose_stamped(measured, self.frame_id, stamp))
+    def sample_pose(self, now):
+        with self.lock:
+            pose, vel = self.sim.pose, self.sim.plant.velocity_body
+            new_collision = self.sim.check_collision()
+            in_collision = self.sim.in_collision
+        stamp = rospy.Time.from_sec(now)
         self.truth_pub.publish(conv.odometry_msg(pose, vel, self.frame_id, self.base_frame, stamp))
-        self.tf.sendTransform(conv.transform_msg(measured, self.frame_id, self.base_frame, stamp))
+        if new_collision:
+            rospy.logerr('simulator: COLLISION at (%.3f, %.3f, %.3f), %d so far', *pose, self.sim.collisions)
+        if in_collision != self.collision_published:
+            self.collision_pub.publish(Bool(data=in_collision))
+            self.collision_published = in_collision
+        measured = self.sim.mocap(now)
+        if measured is not None:
+            self.delay.push(now, ('pose', measured))
+
+    def publish(self, kind, item, stamp):
+        if kind == 'pose':
+            self.pose_pub.publish(conv.pose_stamped(item, self.frame_id, stamp))
+            self.tf.sendTransform(conv.transform_msg(item, self.frame_id, self.base_frame, stamp))
+        else:
+            self.scan_pub.publish(conv.laser_scan_msg(item, self.lidar_spec, self.laser_frame, stamp))
 
 
 def main():

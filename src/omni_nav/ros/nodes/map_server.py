@@ -1,0 +1,66 @@
+"""map_server node: map_server-compatible loading and publishing.
+
+| parameter / arg | default | meaning |
+|---|---|---|
+| first argument or ~map_file | (required) | map_server YAML; a world YAML is accepted too (its ``map``) |
+| ~frame_id | map | frame of the published map |
+
+Publishes latched ``map`` (OccupancyGrid) and ``map_metadata``; serves
+``static_map`` (nav_msgs/GetMap).  A missing file, an unreadable image or a
+bad key stops the node with a message naming the file and the problem.
+"""
+import os
+import sys
+
+import rospy
+import yaml
+from nav_msgs.msg import MapMetaData, OccupancyGrid
+from nav_msgs.srv import GetMap, GetMapResponse
+
+from omni_nav.core.grid_map import MapLoadError, load_map_yaml
+from omni_nav.ros import conversions as conv
+
+
+def resolve_map_file(path):
+    """A world YAML names its map; a map YAML is returned as it is."""
+    try:
+        with open(path) as stream:
+            spec = yaml.safe_load(stream)
+    except OSError as err:
+        raise MapLoadError('cannot read map file %s: %s' % (path, err.strerror)) from None
+    except yaml.YAMLError as err:
+        raise MapLoadError('map file %s is not valid YAML: %s' % (path, err)) from None
+    if isinstance(spec, dict) and 'map' in spec and 'image' not in spec:
+        return os.path.join(os.path.dirname(os.path.abspath(path)), spec['map'])
+    return path
+
+
+class MapServerNode:
+    """Loads once, publishes latched, answers static_map."""
+
+    def __init__(self, path):
+        grid, meta = load_map_yaml(resolve_map_file(path))
+        frame_id = rospy.get_param('~frame_id', 'map')
+        stamp = rospy.Time.now()
+        self.response = GetMapResponse(map=conv.occupancy_grid_msg(grid, frame_id, stamp))
+        rospy.Publisher('map_metadata', MapMetaData, queue_size=1, latch=True).publish(
+            self.response.map.info)
+        rospy.Publisher('map', OccupancyGrid, queue_size=1, latch=True).publish(self.response.map)
+        rospy.Service('static_map', GetMap, lambda _req: self.response)
+        rospy.loginfo('map_server: %s, %d x %d cells at %.3f m (%s mode)', meta['image_path'],
+                      grid.width, grid.height, grid.resolution, meta['mode'])
+
+
+def main():
+    argv = rospy.myargv(sys.argv)
+    rospy.init_node('map_server')
+    path = argv[1] if len(argv) > 1 else rospy.get_param('~map_file', '')
+    if not path:
+        rospy.logfatal('map_server: no map file: pass it as the first argument or ~map_file')
+        raise SystemExit(2)
+    try:
+        MapServerNode(path)
+    except MapLoadError as err:
+        rospy.logfatal('map_server: %s', err)
+        raise SystemExit(2)
+    rospy.spin()

@@ -1,0 +1,64 @@
+"""Sensor faults for robustness tests: dropouts, outages, noise and latency."""
+import collections
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class Faults:
+    """Fault knobs of the simulated mocap and lidar."""
+
+    pose_noise_std: tuple = (0.0, 0.0, 0.0)   # Gaussian mocap noise [m, m, rad]
+    pose_drop_prob: float = 0.0               # chance that one mocap sample is lost
+    pose_outages: tuple = ()                  # ((start_s, duration_s), ...) with no mocap at all
+    scan_drop_prob: float = 0.0               # chance that one scan is lost
+    latency_s: float = 0.0                    # delay of every pose and scan
+
+    def validate(self):
+        """Return self, or raise ValueError naming the bad knob."""
+        if len(self.pose_noise_std) != 3 or min(self.pose_noise_std) < 0:
+            raise ValueError('pose_noise_std needs three values >= 0')
+        for name in ('pose_drop_prob', 'scan_drop_prob'):
+            if not 0.0 <= getattr(self, name) <= 1.0:
+                raise ValueError('%s must lie in [0, 1]' % name)
+        if self.latency_s < 0:
+            raise ValueError('latency_s must be >= 0')
+        for outage in self.pose_outages:
+            if len(outage) != 2 or outage[1] < 0:
+                raise ValueError('pose_outages holds (start_s, duration_s) pairs')
+        return self
+
+    def pose_lost(self, t, rng):
+        """True when the mocap sample at time ``t`` does not arrive."""
+        if any(start <= t < start + length for start, length in self.pose_outages):
+            return True
+        return self.pose_drop_prob > 0 and rng.random() < self.pose_drop_prob
+
+    def scan_lost(self, rng):
+        """True when a scan does not arrive."""
+        return self.scan_drop_prob > 0 and rng.random() < self.scan_drop_prob
+
+    def noisy(self, pose, rng):
+        """The pose with Gaussian mocap noise added."""
+        if not any(self.pose_noise_std):
+            return tuple(pose)
+        return tuple(np.asarray(pose) + rng.normal(0.0, self.pose_noise_std))
+
+
+class DelayLine:
+    """Holds (capture time, item) pairs until ``latency_s`` has passed."""
+
+    def __init__(self, latency_s):
+        self.latency_s = latency_s
+        self.queue = collections.deque()
+
+    def push(self, t, item):
+        self.queue.append((t, item))
+
+    def pop_ready(self, now):
+        """Items captured at least ``latency_s`` before ``now``, oldest first."""
+        out = []
+        while self.queue and self.queue[0][0] + self.latency_s <= now + 1e-12:
+            out.append(self.queue.popleft())
+        return out

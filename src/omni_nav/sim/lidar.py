@@ -1,0 +1,86 @@
+"""2-D lidar ray casting on a world's truth grid (YDLIDAR G4 by default).
+
+All beams are cast at once with numpy: sample points every ``step`` along
+each beam, look the cells up, and take the first occupied sample.  The ray
+table (unit vectors times sample distances) is precomputed once.  Ranges
+follow REP 117: +inf for no return within range_max, -inf for a return
+closer than range_min.
+"""
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+
+@dataclass(frozen=True)
+class LidarSpec:
+    """Beam layout and limits; defaults: YDLIDAR G4 (thesis Table 3.3)."""
+
+    angle_min: float = -math.pi
+    angle_increment: float = math.radians(0.28)
+    beams: int = int(round(2 * math.pi / math.radians(0.28)))
+    range_min: float = 0.28
+    range_max: float = 16.0
+    rate_hz: float = 7.0
+    noise_std: float = 0.0
+
+    @property
+    def angle_max(self):
+        return self.angle_min + (self.beams - 1) * self.angle_increment
+
+    def angles(self):
+        return self.angle_min + self.angle_increment * np.arange(self.beams)
+
+
+class Lidar:
+    """Casts a scan on a :class:`World` from a laser pose in the map frame."""
+
+    CHUNK = 24     # samples marched per round
+
+    def __init__(self, world, spec=LidarSpec(), rng=None):
+        self.world = world
+        self.spec = spec
+        self.rng = rng or np.random.default_rng(0)
+        truth = world.truth
+        self.step = truth.resolution / 2.0
+        x0, x1, y0, y1 = truth.extent()
+        reach = min(spec.range_max, math.hypot(x1 - x0, y1 - y0))
+        self.distances = np.arange(self.step, reach + self.step, self.step)
+        angles = spec.angles()
+        self.cos, self.sin = np.cos(angles), np.sin(angles)
+        padded = np.pad(world.occupied, 1, constant_values=True)
+        self.padded_width = padded.shape[1]
+        self.occupied_flat = padded.ravel()
+
+    def scan(self, laser_pose):
+        """Ranges [m] for the laser at (x, y, yaw) in the map frame."""
+        x, y, yaw = laser_pose
+        c, s = math.cos(yaw), math.sin(yaw)
+        dir_x = c * self.cos - s * self.sin
+        dir_y = s * self.cos + c * self.sin
+        truth = self.world.truth
+        inv = 1.0 / truth.resolution
+        ox, oy = (x - truth.origin[0]) * inv, (y - truth.origin[1]) * inv
+        ranges = np.full(self.spec.beams, np.inf)
+        active = np.arange(self.spec.beams)
+        # Beams are marched in chunks of samples; a beam leaves once it hit.
+        for start in range(0, self.distances.size, self.CHUNK):
+            dist = self.distances[start:start + self.CHUNK] * inv
+            # Padded grid: a beam leaving the map first meets the occupied border,
+            # so flat indices past it (clipped) never decide a range.
+            cols = (ox + 1.0 + np.outer(dir_x[active], dist)).astype(np.int32)
+            rows = (oy + 1.0 + np.outer(dir_y[active], dist)).astype(np.int32)
+            flat = rows * self.padded_width + cols
+            np.clip(flat, 0, self.occupied_flat.size - 1, out=flat)
+            hits = self.occupied_flat[flat]
+            hit = hits.any(axis=1)
+            first = hits[hit].argmax(axis=1)
+            ranges[active[hit]] = self.distances[start + first] - self.step / 2.0
+            active = active[~hit]
+            if active.size == 0:
+                break
+        if self.spec.noise_std > 0:
+            ranges = ranges + self.rng.normal(0.0, self.spec.noise_std, ranges.shape)
+        ranges[ranges > self.spec.range_max] = np.inf
+        ranges[ranges < self.spec.range_min] = -np.inf
+        return ranges

@@ -1,0 +1,178 @@
+"""Simulated worlds: a static map plus obstacles missing from it.
+
+A world YAML names a map_server map and lists unmapped obstacles (circles,
+rectangles, polygons).  The obstacles are seen by the lidar and by the
+collision check, never published on ``map`` - the situation of thesis
+section 6.3.  Everything is rasterised into one ``truth`` grid (cell
+centres inside a shape are occupied) at ``sim_resolution``.
+"""
+import math
+import os
+from dataclasses import dataclass, field
+
+import numpy as np
+import yaml
+from scipy import ndimage
+
+from omni_nav.core.grid_map import GridMap, MapLoadError, load_map_yaml
+
+
+class WorldError(ValueError):
+    """A world file cannot be used; the message names the file and problem."""
+
+
+def _polygon_mask(xs, ys, points):
+    """Even-odd point-in-polygon test, vectorised over the point arrays."""
+    inside = np.zeros(xs.shape, dtype=bool)
+    n = len(points)
+    for i in range(n):
+        (x1, y1), (x2, y2) = points[i], points[(i + 1) % n]
+        crosses = (y1 > ys) != (y2 > ys)
+        with np.errstate(divide='ignore', invalid='ignore'):
+            x_cross = x1 + (ys - y1) * (x2 - x1) / (y2 - y1)
+        inside ^= crosses & (xs < x_cross)
+    return inside
+
+
+def rectangle_points(center, size, yaw=0.0):
+    """Corners of a rectangle of ``size`` (length x, width y) at ``center``."""
+    c, s = math.cos(yaw), math.sin(yaw)
+    hx, hy = size[0] / 2.0, size[1] / 2.0
+    return [(center[0] + c * x - s * y, center[1] + s * x + c * y)
+            for x, y in ((hx, hy), (-hx, hy), (-hx, -hy), (hx, -hy))]
+
+
+@dataclass
+class Obstacle:
+    """One unmapped obstacle: ``kind`` circle | polygon (rectangles become polygons)."""
+
+    kind: str
+    center: tuple = (0.0, 0.0)
+    radius: float = 0.0
+    points: list = field(default_factory=list)
+
+    def mask(self, xs, ys):
+        """Boolean array: which (xs, ys) points lie inside the obstacle."""
+        if self.kind == 'circle':
+            return (xs - self.center[0]) ** 2 + (ys - self.center[1]) ** 2 <= self.radius ** 2
+        return _polygon_mask(xs, ys, self.points)
+
+
+def obstacle_from_dict(spec):
+    """Parse one obstacle entry of a world YAML."""
+    kind = spec.get('type')
+    if kind == 'circle':
+        return Obstacle('circle', center=tuple(map(float, spec['center'])), radius=float(spec['radius']))
+    if kind == 'rectangle':
+        pts = rectangle_points(tuple(map(float, spec['center'])), tuple(map(float, spec['size'])),
+                               float(spec.get('yaw', 0.0)))
+        return Obstacle('polygon', points=pts)
+    if kind == 'polygon':
+        pts = [tuple(map(float, p)) for p in spec['points']]
+        if len(pts) < 3:
+            raise WorldError('a polygon needs at least 3 points')
+        return Obstacle('polygon', points=pts)
+    raise WorldError('obstacle type must be circle, rectangle or polygon, got %r' % kind)
+
+
+class World:
+    """Static map + unmapped obstacles, with the truth grid used by sensors."""
+
+    def __init__(self, static_map, obstacles=(), sim_resolution=None, name='world',
+                 start=None, goal=None, extra_occupied=None):
+        self.name = name
+        self.static_map = static_map
+        self.obstacles = list(obstacles)
+        self.start, self.goal = start, goal
+        res = sim_resolution or static_map.resolution
+        factor = max(1, int(round(static_map.resolution / res)))
+        res = static_map.resolution / factor
+        occupied = np.kron(static_map.data >= 65, np.ones((factor, factor), dtype=bool))
+        truth = GridMap(np.zeros(occupied.shape, dtype=np.int8), res, static_map.origin)
+        cols, rows = np.meshgrid(np.arange(truth.width), np.arange(truth.height))
+        xs, ys = truth.cell_to_world(cols, rows)
+        for obstacle in self.obstacles:
+            occupied |= obstacle.mask(xs, ys)
+        if extra_occupied is not None:
+            occupied |= extra_occupied(xs, ys)
+        truth.data[occupied] = 100
+        self.truth = truth
+        self.occupied = occupied
+        # Distance [m] from every truth cell centre to the nearest occupied cell.
+        self.clearance_field = ndimage.distance_transform_edt(~occupied) * res
+
+    def occupied_at(self, x, y):
+        """True where world points hit an occupied truth cell (outside = occupied)."""
+        col, row = self.truth.world_to_cell(x, y)
+        inside = self.truth.in_bounds(col, row)
+        out = np.ones(np.shape(col), dtype=bool)
+        out[inside] = self.occupied[row[inside], col[inside]]
+        return out
+
+    def clearance_at(self, x, y):
+        """Distance [m] from points to the nearest obstacle (0 outside the grid)."""
+        col, row = self.truth.world_to_cell(x, y)
+        inside = self.truth.in_bounds(col, row)
+        out = np.zeros(np.shape(col))
+        out[inside] = self.clearance_field[row[inside], col[inside]]
+        return out
+
+
+def footprint_samples(footprint, pose, spacing):
+    """Points on and inside a footprint polygon placed at ``pose`` (world frame)."""
+    pts = np.asarray(footprint, dtype=float)
+    xmin, ymin = pts.min(axis=0)
+    xmax, ymax = pts.max(axis=0)
+    gx, gy = np.meshgrid(np.arange(xmin, xmax + 1e-9, spacing), np.arange(ymin, ymax + 1e-9, spacing))
+    inner = _polygon_mask(gx, gy, [tuple(p) for p in pts])
+    local = np.concatenate([np.stack([gx[inner], gy[inner]], axis=1), _boundary(pts, spacing)])
+    c, s = math.cos(pose[2]), math.sin(pose[2])
+    return (pose[0] + c * local[:, 0] - s * local[:, 1], pose[1] + s * local[:, 0] + c * local[:, 1])
+
+
+def _boundary(pts, spacing):
+    out = []
+    for i in range(len(pts)):
+        a, b = pts[i], pts[(i + 1) % len(pts)]
+        n = max(1, int(math.ceil(np.linalg.norm(b - a) / spacing)))
+        for k in range(n):
+            out.append(a + (b - a) * k / n)
+    return np.array(out)
+
+
+def footprint_collides(world, footprint, pose):
+    """True if any sample of the footprint at ``pose`` is in an occupied cell."""
+    xs, ys = footprint_samples(footprint, pose, world.truth.resolution / 2.0)
+    return bool(world.occupied_at(xs, ys).any())
+
+
+def footprint_clearance(world, footprint, pose):
+    """Smallest distance [m] from the footprint boundary to an obstacle (0 if touching)."""
+    pts = _boundary(np.asarray(footprint, dtype=float), world.truth.resolution / 2.0)
+    c, s = math.cos(pose[2]), math.sin(pose[2])
+    xs = pose[0] + c * pts[:, 0] - s * pts[:, 1]
+    ys = pose[1] + s * pts[:, 0] + c * pts[:, 1]
+    if world.occupied_at(xs, ys).any() or footprint_collides(world, footprint, pose):
+        return 0.0
+    return float(world.clearance_at(xs, ys).min())
+
+
+def load_world(path, sim_resolution=None):
+    """Load a world YAML: ``map`` (map_server YAML, relative path), ``obstacles``."""
+    try:
+        with open(path) as stream:
+            spec = yaml.safe_load(stream) or {}
+    except OSError as err:
+        raise WorldError('cannot read world file %s: %s' % (path, err.strerror)) from None
+    if 'map' not in spec:
+        raise WorldError('world file %s lacks key: map' % path)
+    map_path = os.path.join(os.path.dirname(os.path.abspath(path)), spec['map'])
+    try:
+        static_map, _ = load_map_yaml(map_path)
+        obstacles = [obstacle_from_dict(o) for o in spec.get('obstacles') or []]
+    except (MapLoadError, WorldError, KeyError, TypeError, ValueError) as err:
+        raise WorldError('world file %s: %s' % (path, err)) from None
+    start = tuple(map(float, spec['start'])) if 'start' in spec else None
+    goal = tuple(map(float, spec['goal'])) if 'goal' in spec else None
+    name = os.path.splitext(os.path.basename(path))[0]
+    return World(static_map, obstacles, sim_resolution, name=name, start=start, goal=goal)
