@@ -8,6 +8,7 @@ from omni_nav.core.kinematics import Kinematics
 from omni_nav.core.position_controller import ControllerParams
 from omni_nav.core.robot import AxisModel, load_robot
 from omni_nav.core.thesis_experiments import EXPERIMENTS, MECANUM_WAYPOINTS
+from omni_nav.sim.faults import Faults
 from omni_nav.sim.plant import BlackBoxPlant, KinematicPlant, lag_step
 from omni_nav.sim.runner import Scenario, run_scenario
 from omni_nav.tools.step_analysis import axis_metrics
@@ -92,6 +93,6 @@ def test_mecanum_waypoint_run_visits_every_waypoint():
 def test_noisy_mocap_still_converges():
     exp = EXPERIMENTS['omni_step']
     run = run_scenario(Scenario(load_robot('omni'), exp.start, [exp.goal],
-                                pose_noise_std=(0.002, 0.002, 0.002), seed=3))
+                                faults=Faults(pose_noise_std=(0.002, 0.002, 0.002)), seed=3))
     assert run.reached
     assert math.hypot(*(run.pose[-1, :2] - exp.goal[:2])) < 0.06

@@ -22,9 +22,9 @@ WORLDS = {
         (-2.0, -1.2, 0.0), (2.8, -1.2, 0.0)),
     'u_shape': (
         'Fig. 6.14b: the robot starts inside a U that opens away from the goal.',
-        [{'type': 'rectangle', 'center': [0.45, -1.2], 'size': [0.1, 2.0]},
-         {'type': 'rectangle', 'center': [-0.35, -2.15], 'size': [1.7, 0.1]},
-         {'type': 'rectangle', 'center': [-0.35, -0.25], 'size': [1.7, 0.1]}],
+        [{'type': 'rectangle', 'center': [0.45, -1.2], 'size': [0.1, 1.6]},
+         {'type': 'rectangle', 'center': [-0.3, -1.95], 'size': [1.6, 0.1]},
+         {'type': 'rectangle', 'center': [-0.3, -0.45], 'size': [1.6, 0.1]}],
         (-0.5, -1.2, 0.0), (2.8, -1.2, 0.0)),
     's_shape': (
         'Fig. 6.14c: two staggered walls the robot weaves through.',

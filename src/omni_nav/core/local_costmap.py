@@ -1,0 +1,137 @@
+"""Rolling-window local costmap from laser scans (costmap_2d semantics).
+
+A window of width x height metres centred on the robot, its origin snapped
+to multiples of the resolution as costmap_2d's rolling window does.  Per
+scan: clear the cells along each beam (up to, not including, the hit cell;
+beams with no return clear up to ``raytrace_range_m``), mark the hit cells
+within ``obstacle_range_m``, optionally forget obstacles not seen for
+``decay_time_s``, then inflate (``costmap.inflate``).  Output values are
+costmap_2d's OccupancyGrid values (0..100, -1 unknown).
+"""
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from omni_nav.core import costmap as cm
+from omni_nav.core.grid_map import GridMap
+from omni_nav.core.raytrace import bresenham_rays
+
+
+@dataclass(frozen=True)
+class LocalCostmapParams:
+    """Window size, sensor ranges and inflation of the local costmap."""
+
+    width_m: float = 6.0
+    height_m: float = 6.0
+    resolution: float = 0.05
+    inscribed_radius_m: float = 0.25
+    inflation_radius_m: float = 0.55
+    cost_scaling_factor: float = 10.0
+    obstacle_range_m: float = 5.0
+    raytrace_range_m: float = 6.0
+    decay_time_s: float = 0.0          # 0: obstacles stay until a beam clears them
+    track_unknown: bool = False        # never-seen cells: -1 (True) or free (False)
+
+    def validate(self):
+        for name in ('width_m', 'height_m', 'resolution', 'obstacle_range_m', 'raytrace_range_m'):
+            if not getattr(self, name) > 0:
+                raise ValueError('%s must be > 0' % name)
+        if self.inflation_radius_m < self.inscribed_radius_m:
+            raise ValueError('inflation_radius_m must be >= inscribed_radius_m')
+        if self.decay_time_s < 0:
+            raise ValueError('decay_time_s must be >= 0')
+        return self
+
+    def with_values(self, **changes):
+        return replace(self, **changes).validate()
+
+
+class LocalCostmap:
+    """Obstacle memory in a window that rolls with the robot."""
+
+    def __init__(self, params=None):
+        self.params = (params or LocalCostmapParams()).validate()
+        p = self.params
+        self.cols = int(round(p.width_m / p.resolution))
+        self.rows = int(round(p.height_m / p.resolution))
+        self.origin = None
+        self.obstacle = np.zeros((self.rows, self.cols), dtype=bool)
+        self.known = np.zeros((self.rows, self.cols), dtype=bool)
+        self.last_seen = np.zeros((self.rows, self.cols))
+        self.costs = np.zeros((self.rows, self.cols), dtype=np.uint8)
+
+    def _roll_to(self, x, y):
+        """Re-centre the window on (x, y), keeping what overlaps."""
+        p = self.params
+        ox = math.floor((x - p.width_m / 2.0) / p.resolution) * p.resolution
+        oy = math.floor((y - p.height_m / 2.0) / p.resolution) * p.resolution
+        if self.origin is not None:
+            shift_c = int(round((ox - self.origin[0]) / p.resolution))
+            shift_r = int(round((oy - self.origin[1]) / p.resolution))
+            if shift_c or shift_r:
+                for name in ('obstacle', 'known', 'last_seen'):
+                    setattr(self, name, _shift(getattr(self, name), shift_r, shift_c))
+        self.origin = (ox, oy)
+
+    def update(self, ranges, angles, laser_pose, robot_xy, now, range_min=0.0):
+        """Integrate one scan: beam ``angles`` in the laser frame, ``laser_pose`` in the map."""
+        p = self.params
+        self._roll_to(robot_xy[0], robot_xy[1])
+        ranges = np.asarray(ranges, dtype=float)
+        angles = np.asarray(angles, dtype=float)
+        hit = np.isfinite(ranges) & (ranges >= range_min) & (ranges <= p.obstacle_range_m)
+        no_return = np.isposinf(ranges) | (np.isfinite(ranges) & (ranges > p.obstacle_range_m))
+        clear_len = np.where(hit, ranges, np.where(no_return, p.raytrace_range_m, 0.0))
+        clear_len = np.minimum(clear_len, p.raytrace_range_m)
+        lx, ly, lyaw = laser_pose
+        world_angles = lyaw + angles
+        res = p.resolution
+        c0 = int(math.floor((lx - self.origin[0]) / res))
+        r0 = int(math.floor((ly - self.origin[1]) / res))
+        ends_x = lx + clear_len * np.cos(world_angles)
+        ends_y = ly + clear_len * np.sin(world_angles)
+        c1 = np.floor((ends_x - self.origin[0]) / res).astype(np.int64)
+        r1 = np.floor((ends_y - self.origin[1]) / res).astype(np.int64)
+        rays = clear_len > 0
+        if rays.any():
+            cols, rows, valid = bresenham_rays(c0, r0, c1[rays], r1[rays])
+            # Leave the end cell of a beam that hit something for the marking step.
+            ends = valid.sum(axis=1) - 1
+            valid[np.nonzero(hit[rays])[0], ends[hit[rays]]] = False
+            valid &= (cols >= 0) & (cols < self.cols) & (rows >= 0) & (rows < self.rows)
+            self.obstacle[rows[valid], cols[valid]] = False
+            self.known[rows[valid], cols[valid]] = True
+        hc, hr = c1[hit], r1[hit]
+        inside = (hc >= 0) & (hc < self.cols) & (hr >= 0) & (hr < self.rows)
+        self.obstacle[hr[inside], hc[inside]] = True
+        self.known[hr[inside], hc[inside]] = True
+        self.last_seen[hr[inside], hc[inside]] = now
+        if p.decay_time_s > 0:
+            self.obstacle &= (now - self.last_seen) <= p.decay_time_s
+        unknown = ~self.known if p.track_unknown else np.zeros_like(self.known)
+        self.costs = cm.inflate(self.obstacle, unknown, res, p.inscribed_radius_m,
+                                p.inflation_radius_m, p.cost_scaling_factor)
+
+    def grid(self):
+        """The window as a GridMap of OccupancyGrid values."""
+        origin = self.origin or (0.0, 0.0)
+        return GridMap(cm.to_occupancy(self.costs), self.params.resolution, (origin[0], origin[1], 0.0))
+
+    def obstacle_points(self):
+        """World (x, y) of the cell centres currently marked as obstacles."""
+        rows, cols = np.nonzero(self.obstacle)
+        res = self.params.resolution
+        return (self.origin[0] + (cols + 0.5) * res, self.origin[1] + (rows + 0.5) * res)
+
+
+def _shift(array, shift_r, shift_c):
+    """``array`` seen from a window moved by (shift_r, shift_c) cells; new cells zero."""
+    out = np.zeros_like(array)
+    rows, cols = array.shape
+    src_r = slice(max(0, shift_r), min(rows, rows + shift_r))
+    dst_r = slice(max(0, -shift_r), min(rows, rows - shift_r))
+    src_c = slice(max(0, shift_c), min(cols, cols + shift_c))
+    dst_c = slice(max(0, -shift_c), min(cols, cols - shift_c))
+    out[dst_r, dst_c] = array[src_r, src_c]
+    return out

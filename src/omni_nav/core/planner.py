@@ -1,0 +1,214 @@
+"""Global planner on an inflated grid: the embedded stand-in for move_base's make_plan.
+
+Costs follow costmap_2d and GlobalPlanner (ROS 1 navigation, noetic): the
+static map is inflated (``costmap.inflate_map``); a cell costs
+neutral_cost + cost_factor * c to enter (normalised so free space costs 1
+per cell), cells at or above lethal_cost (253: inscribed) are impassable,
+unknown cells cost like c = 252 when ``allow_unknown``, else they are
+impassable.  The search is compiled A* (or Dijkstra) in ``grid_search``.
+
+Beyond GlobalPlanner, ``tolerance`` is honoured: a blocked or unreachable
+goal is replaced by the nearest reachable free cell within tolerance, and a
+failure says why (start blocked, goal blocked, disconnected, outside map).
+"""
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+from scipy import ndimage
+
+from omni_nav.core import costmap as cm
+from omni_nav.core.grid_search import search
+
+ORIENTATION_MODES = ('none', 'forward', 'goal')
+
+
+class PlanningError(RuntimeError):
+    """No plan; ``reason`` is start_blocked, goal_blocked, disconnected or outside_map."""
+
+    def __init__(self, reason, message):
+        super().__init__(message)
+        self.reason = reason
+
+
+@dataclass(frozen=True)
+class PlannerParams:
+    """GlobalPlanner-like parameters (defaults as GlobalPlanner where it has them)."""
+
+    use_astar: bool = True
+    allow_unknown: bool = True
+    neutral_cost: float = 50.0
+    cost_factor: float = 3.0
+    lethal_cost: int = 253
+    inscribed_radius_m: float = 0.25
+    inflation_radius_m: float = 0.55
+    cost_scaling_factor: float = 10.0
+    orientation_mode: str = 'forward'
+    start_escape_m: float = 0.5       # how far to look for free space around a blocked start
+
+    def validate(self):
+        if self.neutral_cost <= 0 or self.cost_factor < 0:
+            raise ValueError('neutral_cost must be > 0 and cost_factor >= 0')
+        if not 1 <= self.lethal_cost <= 254:
+            raise ValueError('lethal_cost must lie in 1..254')
+        if self.inflation_radius_m < self.inscribed_radius_m:
+            raise ValueError('inflation_radius_m must be >= inscribed_radius_m')
+        if self.orientation_mode not in ORIENTATION_MODES:
+            raise ValueError('orientation_mode must be one of %s' % (ORIENTATION_MODES,))
+        return self
+
+    def with_values(self, **changes):
+        return replace(self, **changes).validate()
+
+
+@dataclass
+class Plan:
+    """A planned path: poses (x, y, yaw), its length [m] and the goal actually used."""
+
+    poses: list
+    length_m: float
+    goal: tuple
+    goal_replaced: bool
+    cells_expanded: int
+
+
+def path_length(points):
+    """Length [m] of a polyline of (x, y, ...) points."""
+    pts = np.asarray(points, dtype=float)[:, :2]
+    return float(np.sum(np.hypot(*np.diff(pts, axis=0).T))) if len(pts) > 1 else 0.0
+
+
+class GlobalPlanner:
+    """Plans on a static map plus an optional layer of observed obstacles."""
+
+    def __init__(self, params=None):
+        self.params = (params or PlannerParams()).validate()
+        self.grid = None
+        self.observed = None
+
+    def set_params(self, params):
+        self.params = params.validate()
+        if self.grid is not None:
+            self._update_costs()
+
+    def set_map(self, grid):
+        """Use ``grid`` (GridMap with OccupancyGrid values) as the static map."""
+        self.grid = grid
+        self.observed = np.zeros(grid.data.shape, dtype=bool)
+        self._update_costs()
+
+    def merge_local(self, local):
+        """Fold a local costmap (GridMap, OccupancyGrid values) into the observed layer.
+
+        Its lethal cells (100) become observed obstacles; its other known
+        cells clear earlier observations, so obstacles that moved away go.
+        """
+        rows, cols = np.mgrid[0:local.height, 0:local.width]
+        xs, ys = local.cell_to_world(cols.ravel(), rows.ravel())
+        values = local.data.ravel()
+        col, row = self.grid.world_to_cell(xs, ys)
+        ok = self.grid.in_bounds(col, row) & (values >= 0)
+        before = self.observed.copy()
+        self.observed[row[ok], col[ok]] = False
+        lethal = ok & (values >= 100)
+        self.observed[row[lethal], col[lethal]] = True
+        if not np.array_equal(before, self.observed):
+            self._update_costs()
+
+    def clear_observed(self):
+        self.observed[:] = False
+        self._update_costs()
+
+    def _update_costs(self):
+        p = self.params
+        values = self.grid.data
+        lethal = (values >= 65) | self.observed
+        self.costs = cm.inflate(lethal, values < 0, self.grid.resolution, p.inscribed_radius_m,
+                                p.inflation_radius_m, p.cost_scaling_factor)
+        mult = 1.0 + p.cost_factor * self.costs.astype(np.float64) / p.neutral_cost
+        unknown = self.costs == cm.NO_INFORMATION
+        mult[unknown] = 1.0 + p.cost_factor * 252.0 / p.neutral_cost if p.allow_unknown else -1.0
+        mult[(self.costs >= p.lethal_cost) & ~unknown] = -1.0
+        self.multiplier = mult
+        self._labels = None
+
+    def _components(self):
+        if self._labels is None:
+            self._labels, _ = ndimage.label(self.multiplier >= 0)   # 4-connected = no corner cutting
+        return self._labels
+
+    def _cell(self, x, y, what):
+        col, row = self.grid.world_to_cell(x, y)
+        if not self.grid.in_bounds(col, row):
+            raise PlanningError('outside_map', '%s (%.2f, %.2f) is outside the map' % (what, x, y))
+        return int(row), int(col)
+
+    def _nearest_free(self, cell, radius_cells, component=None):
+        """Nearest passable cell (in ``component`` if given) within a radius, or None."""
+        r0, c0 = cell
+        rows, cols = self.multiplier.shape
+        r_lo, r_hi = max(0, r0 - radius_cells), min(rows, r0 + radius_cells + 1)
+        c_lo, c_hi = max(0, c0 - radius_cells), min(cols, c0 + radius_cells + 1)
+        rr, cc = np.mgrid[r_lo:r_hi, c_lo:c_hi]
+        ok = self.multiplier[r_lo:r_hi, c_lo:c_hi] >= 0
+        if component is not None:
+            ok &= self._components()[r_lo:r_hi, c_lo:c_hi] == component
+        d2 = (rr - r0) ** 2 + (cc - c0) ** 2
+        ok &= d2 <= radius_cells ** 2
+        if not ok.any():
+            return None
+        i = np.argmin(np.where(ok, d2, np.iinfo(np.int64).max))
+        return int(rr.flat[i]), int(cc.flat[i])
+
+    def plan(self, start, goal, tolerance_m=0.0):
+        """Plan from ``start`` (x, y[, yaw]) to ``goal`` (x, y, yaw); raise PlanningError."""
+        if self.grid is None:
+            raise PlanningError('outside_map', 'no map received yet')
+        if not all(math.isfinite(v) for v in tuple(start[:2]) + tuple(goal[:3])):
+            raise PlanningError('outside_map', 'start or goal is not finite')
+        res = self.grid.resolution
+        s_cell = self._cell(start[0], start[1], 'start')
+        g_cell = self._cell(goal[0], goal[1], 'goal')
+        if self.multiplier[s_cell] < 0:
+            escape = self._nearest_free(s_cell, int(math.ceil(self.params.start_escape_m / res)))
+            if escape is None:
+                raise PlanningError('start_blocked', 'start (%.2f, %.2f) is in an obstacle or its '
+                                    'inscribed zone, with no free cell within %.2f m'
+                                    % (start[0], start[1], self.params.start_escape_m))
+            s_cell = escape
+        component = self._components()[s_cell]
+        replaced = False
+        if self.multiplier[g_cell] < 0 or self._components()[g_cell] != component:
+            blocked = self.multiplier[g_cell] < 0
+            near = self._nearest_free(g_cell, int(math.floor(tolerance_m / res)), component) \
+                if tolerance_m > 0 else None
+            if near is None:
+                if blocked:
+                    raise PlanningError('goal_blocked', 'goal (%.2f, %.2f) is in an obstacle or its '
+                                        'inscribed zone and no reachable free cell lies within the '
+                                        'tolerance of %.2f m' % (goal[0], goal[1], tolerance_m))
+                raise PlanningError('disconnected', 'goal (%.2f, %.2f) cannot be reached from the '
+                                    'start: they lie in separate free regions' % (goal[0], goal[1]))
+            g_cell, replaced = near, True
+        cost, cells, expanded = search(self.multiplier, s_cell, g_cell, self.params.use_astar)
+        if not cells:
+            raise PlanningError('disconnected', 'no path from start to goal')
+        xs, ys = self.grid.cell_to_world(np.array([c for _, c in cells]), np.array([r for r, _ in cells]))
+        pts = list(zip(xs.tolist(), ys.tolist()))
+        pts[0] = (float(start[0]), float(start[1]))
+        goal_xy = pts[-1] if replaced else (float(goal[0]), float(goal[1]))
+        pts[-1] = goal_xy
+        poses = self._orient(pts, goal[2])
+        return Plan(poses, path_length(poses), (goal_xy[0], goal_xy[1], goal[2]), replaced, expanded)
+
+    def _orient(self, pts, goal_yaw):
+        mode = self.params.orientation_mode
+        if mode == 'goal' or len(pts) < 2:
+            return [(x, y, goal_yaw) for x, y in pts]
+        if mode == 'none':
+            return [(x, y, 0.0) for x, y in pts[:-1]] + [(pts[-1][0], pts[-1][1], goal_yaw)]
+        arr = np.asarray(pts)
+        d = np.diff(arr, axis=0)
+        yaw = np.arctan2(d[:, 1], d[:, 0]).tolist()
+        return [(x, y, t) for (x, y), t in zip(pts[:-1], yaw)] + [(pts[-1][0], pts[-1][1], goal_yaw)]
+

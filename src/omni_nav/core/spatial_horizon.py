@@ -1,0 +1,194 @@
+"""Spatial horizon: subgoals on the global path at a look-ahead distance.
+
+Thesis section 6.2 (after Kastner et al. 2021, Algorithm 2.2).  The subgoal
+is where the path, walked forward from the path point nearest the robot,
+first leaves the circle of radius L around the robot (never behind the
+robot, so a path that curls back near the robot cannot pull the subgoal
+backwards); once the goal is closer than L the goal itself, with its
+orientation.  Two modes: ``continuous`` (a new subgoal every cycle, the
+thesis's choice) and ``stepwise`` (the next one when the previous is reached).
+
+It also decides when the global path must be planned again: the robot is
+farther than ``max_path_deviation_m`` from the path, it made no progress for
+``progress_timeout_s``, or ``replan_period_s`` has passed.  A periodic replan
+replaces the path only if it is clearly shorter (``switch_ratio``), so the
+plan does not flip-flop between two ways round an obstacle.
+"""
+import math
+from dataclasses import dataclass, replace
+
+import numpy as np
+
+from omni_nav.core.geometry import Pose2D, angle_diff
+
+CONTINUOUS = 'continuous'
+STEPWISE = 'stepwise'
+ORIENTATIONS = ('goal', 'tangent')
+
+
+@dataclass(frozen=True)
+class HorizonParams:
+    """Spatial horizon parameters."""
+
+    lookahead_m: float = 1.0              # L, thesis range 0.5 ... 2.5 m
+    mode: str = CONTINUOUS                # continuous | stepwise
+    subgoal_orientation: str = 'goal'     # goal | tangent (intermediate subgoals)
+    subgoal_reached_m: float = 0.15       # stepwise: next subgoal within this distance
+    xy_tolerance_m: float = 0.05          # goal reached
+    yaw_tolerance_rad: float = 0.05
+    max_path_deviation_m: float = 0.8     # replan when farther from the path
+    progress_timeout_s: float = 8.0       # replan when no progress for this long
+    min_progress_m: float = 0.1           # ... of at least this much [m]
+    replan_period_s: float = 0.0          # 0 = no periodic replanning
+    blocked_replan_period_s: float = 1.0  # at most one replan this often while the way is blocked
+    switch_ratio: float = 0.9             # periodic replan: take it only if shorter than this x remaining
+    max_replan_failures: int = 5          # then the goal is aborted
+
+    def validate(self):
+        if not (math.isfinite(self.lookahead_m) and self.lookahead_m > 0):
+            raise ValueError('lookahead_m must be > 0')
+        if self.mode not in (CONTINUOUS, STEPWISE):
+            raise ValueError('mode must be continuous or stepwise')
+        if self.subgoal_orientation not in ORIENTATIONS:
+            raise ValueError('subgoal_orientation must be goal or tangent')
+        for name in ('subgoal_reached_m', 'xy_tolerance_m', 'yaw_tolerance_rad',
+                     'max_path_deviation_m', 'progress_timeout_s', 'min_progress_m',
+                     'blocked_replan_period_s'):
+            if not getattr(self, name) > 0:
+                raise ValueError('%s must be > 0' % name)
+        if self.replan_period_s < 0 or not 0 < self.switch_ratio <= 1:
+            raise ValueError('replan_period_s must be >= 0 and switch_ratio in (0, 1]')
+        if self.max_replan_failures < 1:
+            raise ValueError('max_replan_failures must be >= 1')
+        if self.mode == STEPWISE and self.subgoal_reached_m >= self.lookahead_m:
+            raise ValueError('stepwise mode needs subgoal_reached_m < lookahead_m')
+        return self
+
+    def with_values(self, **changes):
+        return replace(self, **changes).validate()
+
+
+def nearest_index(points, position, start=0, window=None):
+    """Index of the path point nearest ``position`` in points[start:start+window]."""
+    stop = len(points) if window is None else min(len(points), start + window)
+    seg = points[start:stop]
+    d2 = (seg[:, 0] - position[0]) ** 2 + (seg[:, 1] - position[1]) ** 2
+    return start + int(np.argmin(d2))
+
+
+def circle_exit(points, position, radius, start):
+    """First point where the path from ``start`` on leaves the circle, or None.
+
+    Returns (x, y, segment index): the exact intersection on the segment.
+    """
+    d = np.hypot(points[start:, 0] - position[0], points[start:, 1] - position[1])
+    outside = np.nonzero(d >= radius)[0]
+    if outside.size == 0:
+        return None
+    j = start + int(outside[0])
+    if j == start:
+        return points[j, 0], points[j, 1], j
+    a, b = points[j - 1], points[j]
+    # Solve |a + t (b - a) - p| = radius for t in [0, 1] (a is inside, b outside).
+    ab = b - a
+    ap = a - np.asarray(position)
+    qa, qb, qc = ab @ ab, 2.0 * (ap @ ab), ap @ ap - radius * radius
+    t = (-qb + math.sqrt(max(qb * qb - 4 * qa * qc, 0.0))) / (2 * qa) if qa > 0 else 0.0
+    t = min(max(t, 0.0), 1.0)
+    return a[0] + t * ab[0], a[1] + t * ab[1], j
+
+
+class SpatialHorizon:
+    """Follows one global path; time comes from the caller."""
+
+    def __init__(self, params=None):
+        self.params = (params or HorizonParams()).validate()
+        self.points = None
+        self.goal = None
+
+    def set_params(self, params):
+        self.params = params.validate()
+
+    def set_path(self, poses, goal, now):
+        """Follow ``poses`` [(x, y, yaw)] towards ``goal`` (x, y, yaw)."""
+        if len(poses) < 1:
+            raise ValueError('empty path')
+        self.points = np.asarray([p[:2] for p in poses], dtype=float)
+        self.goal = Pose2D(*goal)
+        steps = np.hypot(*np.diff(self.points, axis=0).T) if len(self.points) > 1 else np.ones(1)
+        self.spacing = max(float(np.median(steps)), 1e-3)
+        self.progress_index = 0
+        self.subgoal = None
+        self.path_time = now
+        self.best_remaining = math.inf
+        self.progress_time = now
+
+    def _window(self):
+        """Points searched ahead for the nearest one: about 2 L + 0.5 m of path."""
+        return max(5, int((2.0 * self.params.lookahead_m + 0.5) / self.spacing))
+
+    def remaining_length(self):
+        """Path length [m] from the progress point to the goal."""
+        pts = self.points[self.progress_index:]
+        return float(np.sum(np.hypot(*np.diff(pts, axis=0).T))) if len(pts) > 1 else 0.0
+
+    def update(self, pose, now):
+        """The subgoal (Pose2D) for the robot at ``pose``; also tracks progress."""
+        p = self.params
+        pos = (pose[0], pose[1])
+        self.progress_index = nearest_index(self.points, pos, self.progress_index, self._window())
+        remaining = self.remaining_length() + math.dist(pos, self.points[self.progress_index])
+        if remaining < self.best_remaining - p.min_progress_m:
+            self.best_remaining = remaining
+            self.progress_time = now
+        if math.dist(pos, self.goal[:2]) <= p.lookahead_m:
+            self.subgoal = self.goal
+            return self.subgoal
+        if p.mode == STEPWISE and self.subgoal is not None \
+                and math.dist(pos, self.subgoal[:2]) > p.subgoal_reached_m:
+            return self.subgoal
+        exit_point = circle_exit(self.points, pos, p.lookahead_m, self.progress_index)
+        if exit_point is None:
+            self.subgoal = self.goal
+            return self.subgoal
+        x, y, j = exit_point
+        if p.subgoal_orientation == 'tangent':
+            a, b = self.points[max(j - 1, 0)], self.points[min(j, len(self.points) - 1)]
+            yaw = math.atan2(b[1] - a[1], b[0] - a[0]) if np.any(a != b) else self.goal.theta
+        else:
+            yaw = self.goal.theta
+        self.subgoal = Pose2D(x, y, yaw)
+        return self.subgoal
+
+    def deviation(self, pose):
+        """Distance [m] from the robot to the nearest point of the path."""
+        d = np.hypot(self.points[:, 0] - pose[0], self.points[:, 1] - pose[1])
+        return float(d.min())
+
+    def goal_reached(self, pose):
+        """Inside the xy and yaw tolerances of the goal."""
+        return (math.dist(pose[:2], self.goal[:2]) <= self.params.xy_tolerance_m
+                and abs(angle_diff(self.goal.theta, pose[2])) <= self.params.yaw_tolerance_rad)
+
+    def replan_reason(self, pose, now, blocked=False):
+        """Why the path should be planned again now, or None.
+
+        ``blocked``: the obstacle filter could not head for the subgoal.
+        """
+        p = self.params
+        if blocked and now - self.path_time >= p.blocked_replan_period_s:
+            return 'blocked'
+        if self.deviation(pose) > p.max_path_deviation_m:
+            return 'off_path'
+        if now - self.progress_time > p.progress_timeout_s:
+            return 'no_progress'
+        if p.replan_period_s > 0 and now - self.path_time >= p.replan_period_s:
+            return 'periodic'
+        return None
+
+    def accept_replan(self, reason, new_length_m, pose):
+        """Whether a new plan of ``new_length_m`` should replace the current path."""
+        if reason != 'periodic':
+            return True
+        current = self.remaining_length() + math.dist(pose[:2], self.points[self.progress_index])
+        return new_length_m < self.params.switch_ratio * current
