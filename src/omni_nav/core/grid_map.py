@@ -181,7 +181,12 @@ def load_map_yaml(path):
     if not 0.0 <= free < occ <= 1.0:
         raise MapLoadError('map file %s: need 0 <= free_thresh < occupied_thresh <= 1' % path)
     image = str(meta['image'])
-    image_path = image if os.path.isabs(image) else os.path.join(os.path.dirname(os.path.abspath(path)), image)
-    data = image_to_occupancy(read_image(image_path), negate, occ, free, mode)
+    folder = os.path.dirname(os.path.abspath(path))
+    image_path = image if os.path.isabs(image) else os.path.join(folder, image)
+    try:
+        img = read_image(image_path)
+    except MapLoadError as err:
+        raise MapLoadError('map file %s: %s' % (path, err)) from None
+    data = image_to_occupancy(img, negate, occ, free, mode)
     meta = dict(meta, mode=mode, image_path=image_path)
     return GridMap(data, resolution, origin), meta

@@ -19,6 +19,7 @@ from scipy import ndimage
 
 from omni_nav.core import costmap as cm
 from omni_nav.core.grid_search import search
+from omni_nav.core.raytrace import bresenham_rays
 
 ORIENTATION_MODES = ('none', 'forward', 'goal')
 
@@ -45,6 +46,7 @@ class PlannerParams:
     cost_scaling_factor: float = 10.0
     orientation_mode: str = 'forward'
     start_escape_m: float = 0.5       # how far to look for free space around a blocked start
+    smooth: bool = True               # any-angle shortcuts of the grid path (see shortcut_path)
 
     def validate(self):
         if self.neutral_cost <= 0 or self.cost_factor < 0:
@@ -70,6 +72,45 @@ class Plan:
     goal: tuple
     goal_replaced: bool
     cells_expanded: int
+
+
+def shortcut_path(cells, multiplier, window=400):
+    """Any-angle shortcuts of a grid path (line-of-sight "string pulling").
+
+    From each kept cell, jump to the farthest later path cell (within
+    ``window``) whose straight Bresenham line is passable and never enters a
+    cell costlier than the costliest one of the path section it replaces, so
+    the shortcut stays as far from obstacles as the grid path did.
+    """
+    path = np.asarray(cells, dtype=np.int64)
+    mult = multiplier[path[:, 0], path[:, 1]]
+    keep = [0]
+    i = 0
+    while i < len(path) - 1:
+        hi = min(len(path), i + window)
+        ends = path[i + 1:hi]
+        cols, rows, valid = bresenham_rays(path[i, 1], path[i, 0], ends[:, 1], ends[:, 0])
+        line = np.where(valid, multiplier[rows.clip(0, multiplier.shape[0] - 1),
+                                          cols.clip(0, multiplier.shape[1] - 1)], 0.0)
+        worst_allowed = np.maximum.accumulate(mult[i + 1:hi])
+        ok = (line.min(axis=1) >= 0) & (line.max(axis=1) <= worst_allowed + 1e-9)
+        j = i + 1 + int(np.nonzero(ok)[0].max()) if ok.any() else i + 1
+        keep.append(j)
+        i = j
+    return [tuple(path[k]) for k in keep]
+
+
+def resample(points, spacing):
+    """Points every ``spacing`` metres along a polyline, keeping its ends."""
+    pts = np.asarray(points, dtype=float)
+    seg = np.hypot(*np.diff(pts, axis=0).T)
+    total = float(seg.sum())
+    if total == 0.0:
+        return [tuple(p) for p in pts[:1]]
+    s = np.concatenate([[0.0], np.cumsum(seg)])
+    n = max(1, int(math.ceil(total / spacing)))
+    at = np.linspace(0.0, total, n + 1)
+    return list(zip(np.interp(at, s, pts[:, 0]).tolist(), np.interp(at, s, pts[:, 1]).tolist()))
 
 
 def path_length(points):
@@ -193,11 +234,15 @@ class GlobalPlanner:
         cost, cells, expanded = search(self.multiplier, s_cell, g_cell, self.params.use_astar)
         if not cells:
             raise PlanningError('disconnected', 'no path from start to goal')
+        if self.params.smooth:
+            cells = shortcut_path(cells, self.multiplier)
         xs, ys = self.grid.cell_to_world(np.array([c for _, c in cells]), np.array([r for r, _ in cells]))
         pts = list(zip(xs.tolist(), ys.tolist()))
         pts[0] = (float(start[0]), float(start[1]))
         goal_xy = pts[-1] if replaced else (float(goal[0]), float(goal[1]))
         pts[-1] = goal_xy
+        if self.params.smooth:
+            pts = resample(pts, self.grid.resolution)
         poses = self._orient(pts, goal[2])
         return Plan(poses, path_length(poses), (goal_xy[0], goal_xy[1], goal[2]), replaced, expanded)
 
@@ -211,4 +256,3 @@ class GlobalPlanner:
         d = np.diff(arr, axis=0)
         yaw = np.arctan2(d[:, 1], d[:, 0]).tolist()
         return [(x, y, t) for (x, y), t in zip(pts[:-1], yaw)] + [(pts[-1][0], pts[-1][1], goal_yaw)]
-

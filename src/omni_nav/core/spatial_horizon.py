@@ -4,8 +4,8 @@ Thesis section 6.2 (after Kastner et al. 2021, Algorithm 2.2).  The subgoal
 is where the path, walked forward from the path point nearest the robot,
 first leaves the circle of radius L around the robot (never behind the
 robot, so a path that curls back near the robot cannot pull the subgoal
-backwards); once the goal is closer than L the goal itself, with its
-orientation.  Two modes: ``continuous`` (a new subgoal every cycle, the
+backwards); once the rest of the path lies within L the goal itself, with
+its orientation.  Two modes: ``continuous`` (a new subgoal every cycle, the
 thesis's choice) and ``stepwise`` (the next one when the previous is reached).
 
 It also decides when the global path must be planned again: the robot is
@@ -136,14 +136,13 @@ class SpatialHorizon:
         """The subgoal (Pose2D) for the robot at ``pose``; also tracks progress."""
         p = self.params
         pos = (pose[0], pose[1])
-        self.progress_index = nearest_index(self.points, pos, self.progress_index, self._window())
+        # The first update of a path looks along all of it, later ones only ahead.
+        window = None if self.subgoal is None else self._window()
+        self.progress_index = nearest_index(self.points, pos, self.progress_index, window)
         remaining = self.remaining_length() + math.dist(pos, self.points[self.progress_index])
         if remaining < self.best_remaining - p.min_progress_m:
             self.best_remaining = remaining
             self.progress_time = now
-        if math.dist(pos, self.goal[:2]) <= p.lookahead_m:
-            self.subgoal = self.goal
-            return self.subgoal
         if p.mode == STEPWISE and self.subgoal is not None \
                 and math.dist(pos, self.subgoal[:2]) > p.subgoal_reached_m:
             return self.subgoal

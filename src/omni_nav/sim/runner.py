@@ -20,6 +20,7 @@ from omni_nav.core.planner import GlobalPlanner, PlannerParams, PlanningError
 from omni_nav.core.position_controller import REACHED, ControllerParams, PositionController
 from omni_nav.core.spatial_horizon import HorizonParams, SpatialHorizon
 from omni_nav.core.vfh import CLEAR, STUCK, VfhFilter, VfhParams
+from omni_nav.core.vfh import preset as vfh_preset
 from omni_nav.sim.faults import DelayLine, Faults
 from omni_nav.sim.simulation import Simulation
 
@@ -39,6 +40,24 @@ class NavConfig:
     vfh: VfhParams = field(default_factory=VfhParams)
     replan_on_obstacles: bool = False    # observed obstacles go into the global plan
     goal_tolerance_m: float = 0.5        # make_plan tolerance
+
+
+def nav_config(robot, variant='improved', **horizon):
+    """The navigation layer for ``robot``: the ``thesis`` VFH or the ``improved`` stack.
+
+    ``improved`` plans with the circumscribed radius as the lethal zone (the
+    corners of a square robot), uses the footprint-aware VFH with
+    hysteresis, direction preference and escape, and replans with the
+    obstacles the lidar has seen.
+    """
+    improved = variant == 'improved'
+    r_plan = robot.circumscribed_radius_m if improved else robot.inscribed_radius_m
+    return NavConfig(
+        planner=PlannerParams(inscribed_radius_m=r_plan, inflation_radius_m=max(0.55, r_plan + 0.1)),
+        horizon=HorizonParams(**horizon),
+        costmap=LocalCostmapParams(inscribed_radius_m=robot.inscribed_radius_m,
+                                   inflation_radius_m=max(0.55, robot.inscribed_radius_m + 0.1)),
+        vfh=vfh_preset(variant, robot), replan_on_obstacles=improved)
 
 
 @dataclass

@@ -1,0 +1,104 @@
+"""Spatial horizon (thesis section 6.2): subgoal selection, modes, replan triggers."""
+import math
+
+import numpy as np
+import pytest
+
+from omni_nav.core.spatial_horizon import HorizonParams, SpatialHorizon, circle_exit
+
+
+def straight(n=101, length=10.0):
+    return [(length * i / (n - 1), 0.0, 0.0) for i in range(n)]
+
+
+def horizon(poses, goal=None, **params):
+    h = SpatialHorizon(HorizonParams(**params))
+    h.set_path(poses, goal or poses[-1], now=0.0)
+    return h
+
+
+def test_subgoal_at_lookahead_on_straight_path():
+    h = horizon(straight(), (10.0, 0.0, 0.5), lookahead_m=1.5)
+    sub = h.update((2.0, 0.3, 0.0), now=0.1)
+    assert math.hypot(sub.x - 2.0, sub.y - 0.3) == pytest.approx(1.5)
+    assert sub.y == 0.0 and sub.x > 2.0
+    assert sub.theta == 0.5          # goal orientation by default
+
+
+def test_goal_inside_lookahead_is_the_goal():
+    h = horizon(straight(), (10.0, 0.0, 0.5), lookahead_m=1.5)
+    sub = h.update((9.0, 0.0, 0.0), now=0.1)
+    assert tuple(sub) == (10.0, 0.0, 0.5)
+
+
+def test_curved_path_and_tangent_orientation():
+    arc = [(3 * math.cos(a), 3 * math.sin(a), 0.0) for a in np.linspace(0, math.pi, 200)]
+    h = horizon(arc, lookahead_m=1.0, subgoal_orientation='tangent')
+    sub = h.update((3.0, 0.0, 0.0), now=0.0)
+    assert math.hypot(sub.x - 3.0, sub.y) == pytest.approx(1.0, abs=1e-9)
+    assert sub.y > 0
+    assert sub.theta == pytest.approx(math.atan2(sub.y, sub.x) + math.pi / 2, abs=0.05)
+
+
+def test_self_approaching_path_never_picks_a_point_behind():
+    # A hairpin: out along y = 0, back along y = 0.6; the robot at the start is
+    # within L of the return leg, which must not be taken.
+    out = [(x, 0.0, 0.0) for x in np.linspace(0, 3, 61)]
+    back = [(x, 0.6, 0.0) for x in np.linspace(3, 0, 61)]
+    h = horizon(out + back, lookahead_m=1.0)
+    sub = h.update((0.2, 0.0, 0.0), now=0.0)
+    assert sub.y == 0.0 and sub.x == pytest.approx(1.2)
+    x, y, _ = circle_exit(np.array([p[:2] for p in out + back]), (0.2, 0.0), 1.0, 0)
+    assert (x, y) == pytest.approx((1.2, 0.0))
+
+
+def test_stepwise_mode_holds_subgoal_until_reached():
+    h = horizon(straight(), lookahead_m=1.0, mode='stepwise', subgoal_reached_m=0.2)
+    first = h.update((0.0, 0.0, 0.0), now=0.0)
+    assert h.update((0.5, 0.0, 0.0), now=0.1) == first
+    nxt = h.update((0.9, 0.0, 0.0), now=0.2)
+    assert nxt.x == pytest.approx(1.9)
+
+
+def test_continuous_mode_moves_every_cycle():
+    h = horizon(straight(), lookahead_m=1.0)
+    a = h.update((0.0, 0.0, 0.0), now=0.0)
+    b = h.update((0.1, 0.0, 0.0), now=0.1)
+    assert b.x == pytest.approx(a.x + 0.1)
+
+
+def test_replan_triggers():
+    h = horizon(straight(), lookahead_m=1.0, max_path_deviation_m=0.5, progress_timeout_s=2.0,
+                replan_period_s=5.0, blocked_replan_period_s=1.0)
+    h.update((1.0, 0.0, 0.0), now=0.0)
+    assert h.replan_reason((1.0, 0.1, 0.0), now=0.5) is None
+    assert h.replan_reason((1.0, 0.1, 0.0), now=0.5, blocked=True) is None   # too soon
+    assert h.replan_reason((1.0, 0.1, 0.0), now=1.5, blocked=True) == 'blocked'
+    assert h.replan_reason((1.0, 0.8, 0.0), now=0.5) == 'off_path'
+    for k in range(30):              # no progress for 3 s
+        h.update((1.0, 0.0, 0.0), now=k * 0.1)
+    assert h.replan_reason((1.0, 0.0, 0.0), now=3.0) == 'no_progress'
+    h.update((5.0, 0.0, 0.0), now=5.0)
+    assert h.replan_reason((5.0, 0.0, 0.0), now=5.0) == 'periodic'
+
+
+def test_periodic_replan_does_not_flip_flop():
+    h = horizon(straight(), lookahead_m=1.0, switch_ratio=0.9)
+    h.update((0.0, 0.0, 0.0), now=0.0)
+    assert not h.accept_replan('periodic', 9.5, (0.0, 0.0))    # barely shorter: keep
+    assert h.accept_replan('periodic', 8.0, (0.0, 0.0))
+    assert h.accept_replan('off_path', 12.0, (0.0, 0.0))
+
+
+def test_goal_reached_uses_both_tolerances():
+    h = horizon(straight(), (10.0, 0.0, 1.0))
+    assert h.goal_reached((9.97, 0.02, 1.03))
+    assert not h.goal_reached((9.97, 0.02, 1.2))
+
+
+@pytest.mark.parametrize('bad', [dict(lookahead_m=0.0), dict(mode='jumpy'),
+                                 dict(mode='stepwise', lookahead_m=0.5, subgoal_reached_m=0.6),
+                                 dict(switch_ratio=1.5)])
+def test_bad_params(bad):
+    with pytest.raises(ValueError):
+        HorizonParams(**bad).validate()

@@ -1,0 +1,175 @@
+"""Global planner: costmap_2d inflation, optimality, tolerance, failure texts, Moving AI."""
+import itertools
+import math
+import os
+
+import numpy as np
+import pytest
+from scipy.sparse import csr_matrix
+from scipy.sparse.csgraph import dijkstra
+
+from omni_nav.core import costmap as cm
+from omni_nav.core.grid_map import GridMap
+from omni_nav.core.grid_search import search
+from omni_nav.core.movingai import read_map, read_scen
+from omni_nav.core.planner import GlobalPlanner, PlannerParams, PlanningError
+
+MOVINGAI = os.path.join(os.path.dirname(__file__), '..', '..', '..', 'shared', 'benchmarks', 'movingai')
+
+
+def test_translation_table_matches_costmap_2d():
+    assert cm.TRANSLATION[0] == 0 and cm.TRANSLATION[253] == 99
+    assert cm.TRANSLATION[254] == 100 and cm.TRANSLATION[255] == -1
+    assert cm.TRANSLATION[1] == 1 and cm.TRANSLATION[252] == 1 + (97 * 251) // 251
+    assert cm.TRANSLATION[128] == 1 + (97 * 127) // 251
+
+
+def test_inflation_values():
+    lethal = np.zeros((41, 41), dtype=bool)
+    lethal[20, 20] = True
+    costs = cm.inflate(lethal, np.zeros_like(lethal), 0.05, 0.25, 0.55, 10.0)
+    assert costs[20, 20] == cm.LETHAL
+    assert costs[20, 25] == cm.INSCRIBED                     # d = 0.25 = inscribed
+    d = 0.35
+    assert costs[20, 27] == int(252 * math.exp(-10.0 * (d - 0.25)))
+    assert costs[20, 32] == 0                                # d = 0.6 > inflation radius
+    unknown = np.zeros_like(lethal)
+    unknown[20, 22] = unknown[0, 0] = True
+    costs = cm.inflate(lethal, unknown, 0.05, 0.25, 0.55, 10.0)
+    assert costs[20, 22] == cm.INSCRIBED and costs[0, 0] == cm.NO_INFORMATION
+    with pytest.raises(ValueError):
+        cm.inflate(lethal, unknown, 0.05, 0.3, 0.2, 10.0)
+
+
+def test_from_occupancy_inverts_the_table_where_it_can():
+    for c in (0, 253, 254, 255):
+        assert cm.from_occupancy(cm.to_occupancy(np.array([c])))[0] == c
+    values = cm.to_occupancy(np.arange(1, 253))
+    back = cm.from_occupancy(values)
+    assert np.all(cm.to_occupancy(back) == values)
+
+
+def reference_dijkstra(passable, start, goal):
+    """scipy's Dijkstra on the explicit 8-connected, no-corner-cutting graph."""
+    h, w = passable.shape
+    rows, cols, weights = [], [], []
+    for r, c in itertools.product(range(h), range(w)):
+        if not passable[r, c]:
+            continue
+        for dr, dc in itertools.product((-1, 0, 1), repeat=2):
+            nr, nc = r + dr, c + dc
+            if (dr or dc) and 0 <= nr < h and 0 <= nc < w and passable[nr, nc]:
+                if dr and dc and not (passable[r, nc] and passable[nr, c]):
+                    continue
+                rows.append(r * w + c)
+                cols.append(nr * w + nc)
+                weights.append(math.hypot(dr, dc))
+    graph = csr_matrix((weights, (rows, cols)), shape=(h * w, h * w))
+    return dijkstra(graph, indices=start[0] * w + start[1])[goal[0] * w + goal[1]]
+
+
+@pytest.mark.parametrize('seed', range(6))
+@pytest.mark.parametrize('use_astar', [True, False])
+def test_search_is_optimal_and_paths_are_valid(seed, use_astar):
+    rng = np.random.default_rng(seed)
+    passable = rng.random((18, 22)) > 0.3
+    passable[0, 0] = passable[-1, -1] = True
+    expected = reference_dijkstra(passable, (0, 0), (17, 21))
+    cost, cells, _ = search(np.where(passable, 1.0, -1.0), (0, 0), (17, 21), use_astar)
+    if math.isinf(expected):
+        assert math.isinf(cost) and cells == []
+        return
+    assert cost == pytest.approx(expected, rel=1e-12)
+    for (r0, c0), (r1, c1) in zip(cells[:-1], cells[1:]):
+        assert passable[r1, c1]
+        assert max(abs(r1 - r0), abs(c1 - c0)) == 1               # adjacent
+        if r1 != r0 and c1 != c0:
+            assert passable[r0, c1] and passable[r1, c0]         # no corner cutting
+
+
+def arena_planner(**params):
+    data = np.zeros((60, 80), dtype=np.int8)
+    data[0, :] = data[-1, :] = data[:, 0] = data[:, -1] = 100
+    data[10:50, 40:42] = 100                     # a wall with gaps above and below
+    planner = GlobalPlanner(PlannerParams(inscribed_radius_m=0.2, inflation_radius_m=0.5, **params))
+    planner.set_map(GridMap(data, 0.05, (0.0, 0.0, 0.0)))
+    return planner
+
+
+def test_plan_around_wall_keeps_clear_of_obstacles():
+    planner = arena_planner()
+    plan = planner.plan((0.5, 1.5, 0.0), (3.5, 1.5, 1.0))
+    assert plan.poses[0][:2] == (0.5, 1.5) and plan.poses[-1] == (3.5, 1.5, 1.0)
+    xs, ys = np.array([p[0] for p in plan.poses]), np.array([p[1] for p in plan.poses])
+    col, row = planner.grid.world_to_cell(xs, ys)
+    assert np.all(planner.costs[row, col] < cm.INSCRIBED)
+    assert plan.length_m > 3.0
+    # Orientation 'forward' follows the path tangent; the last pose has the goal yaw.
+    assert plan.poses[-1][2] == 1.0
+
+
+def test_tolerance_replaces_blocked_goal():
+    planner = arena_planner()
+    goal = (2.025, 1.5, 0.0)                      # inside the wall
+    with pytest.raises(PlanningError) as err:
+        planner.plan((0.5, 1.5), goal)
+    assert err.value.reason == 'goal_blocked' and 'tolerance' in str(err.value)
+    plan = planner.plan((0.5, 1.5), goal, tolerance_m=0.5)
+    assert plan.goal_replaced
+    assert math.dist(plan.goal[:2], goal[:2]) <= 0.5
+    col, row = planner.grid.world_to_cell(*plan.goal[:2])
+    assert planner.multiplier[row, col] > 0
+
+
+def test_failure_reasons():
+    planner = arena_planner()
+    with pytest.raises(PlanningError) as err:
+        planner.plan((10.0, 10.0), (1.0, 1.0, 0.0))
+    assert err.value.reason == 'outside_map'
+    planner.set_map(GridMap(_two_rooms(), 0.05, (0.0, 0.0, 0.0)))
+    with pytest.raises(PlanningError) as err:
+        planner.plan((0.3, 0.5), (1.7, 0.5, 0.0))
+    assert err.value.reason == 'disconnected'
+    # A start just inside the inflated zone escapes to the nearest free cell ...
+    assert planner.plan((0.7, 0.5), (0.3, 0.5, 0.0)).poses[0][:2] == (0.7, 0.5)
+    # ... one deep inside an obstacle does not.
+    planner.set_params(planner.params.with_values(start_escape_m=0.2))
+    with pytest.raises(PlanningError) as err:
+        planner.plan((1.0, 0.5), (0.3, 0.5, 0.0))
+    assert err.value.reason == 'start_blocked'
+
+
+def _two_rooms():
+    data = np.zeros((20, 40), dtype=np.int8)
+    data[:, 15:25] = 100
+    return data
+
+
+def test_observed_obstacles_reroute_the_plan():
+    planner = arena_planner()
+    straight = planner.plan((0.5, 2.5), (1.8, 2.5, 0.0))
+    local = GridMap(np.zeros((30, 30), dtype=np.int8), 0.05, (0.5, 1.75, 0.0))
+    local.data[:, 14:16] = 100
+    planner.merge_local(local)
+    rerouted = planner.plan((0.5, 2.5), (1.8, 2.5, 0.0))
+    assert rerouted.length_m > straight.length_m + 0.5
+    local.data[:] = 0
+    planner.merge_local(local)
+    assert planner.plan((0.5, 2.5), (1.8, 2.5, 0.0)).length_m == pytest.approx(straight.length_m)
+
+
+MOVINGAI_SAMPLE = [('dao', 'arena2'), ('rooms', '8room_000'), ('mazes', 'maze512-8-0'),
+                   ('random', 'random512-25-0')]
+
+
+@pytest.mark.parametrize('folder,name', MOVINGAI_SAMPLE)
+def test_movingai_optimal_lengths(folder, name):
+    scen_path = os.path.join(MOVINGAI, 'scen', folder, name + '.map.scen')
+    if not os.path.exists(scen_path):
+        pytest.skip('Moving AI data not found at %s' % MOVINGAI)
+    scenarios = read_scen(scen_path)
+    grid = read_map(os.path.join(MOVINGAI, scenarios[0].map_name))
+    mult = np.where(grid, 1.0, -1.0)
+    for s in scenarios[::max(1, len(scenarios) // 12)]:
+        cost, _, _ = search(mult, (s.start[1], s.start[0]), (s.goal[1], s.goal[0]))
+        assert abs(cost - s.optimal_length) <= s.length_tolerance(), s

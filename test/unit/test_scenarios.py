@@ -1,0 +1,60 @@
+"""Closed-loop headless runs of thesis section 6.3: obstacles and path following."""
+import os
+
+import pytest
+
+from omni_nav.core.position_controller import ControllerParams
+from omni_nav.core.robot import load_robot
+from omni_nav.sim.runner import Scenario, nav_config, run_scenario
+from omni_nav.sim.world import load_world
+
+MAPS = os.path.join(os.path.dirname(__file__), '..', '..', 'maps')
+
+
+@pytest.mark.parametrize('robot_name', ['omni', 'mecanum'])
+@pytest.mark.parametrize('world_name', ['single_obstacle', 'u_shape', 's_shape'])
+def test_obstacle_scenarios_reach_goal_without_collision(robot_name, world_name):
+    robot = load_robot(robot_name)
+    world = load_world(os.path.join(MAPS, 'world_%s.yaml' % world_name))
+    kp = 2.0                       # the thesis lowered the mecanum Kp to 2 with VFH
+    run = run_scenario(Scenario(robot, world.start, [world.goal], world=world,
+                                nav=nav_config(robot, 'improved'), timeout_s=60.0,
+                                params=ControllerParams(kp=(kp, kp, kp))))
+    assert run.reached, run.failure
+    assert run.collisions == 0
+    assert run.min_clearance_m > 0.0
+
+
+@pytest.mark.parametrize('robot_name', ['omni', 'mecanum'])
+def test_path_following_with_integral_action_under_3_cm(robot_name):
+    """Fig. 6.16: Kp 1.5 plus integral action, VFH on, obstacle-free course."""
+    robot = load_robot(robot_name)
+    world = load_world(os.path.join(MAPS, 'world_arena.yaml'))
+    params = ControllerParams(kp=(1.5, 1.5, 1.5), ki=(0.5, 0.5, 0.5))
+    run = run_scenario(Scenario(robot, (-2.5, -2.6, 0.0), [(3.0, 0.5, 0.0)], world=world,
+                                nav=nav_config(robot, 'improved'), params=params))
+    assert run.reached
+    mean_err, _ = run.path_tracking_error()
+    assert mean_err < 0.03
+
+
+def test_the_thesis_vfh_holds_position_when_stuck():
+    """The literal thesis filter may stop; it must hold still, never collide."""
+    robot = load_robot('mecanum')
+    world = load_world(os.path.join(MAPS, 'world_single_obstacle.yaml'))
+    run = run_scenario(Scenario(robot, world.start, [world.goal], world=world,
+                                nav=nav_config(robot, 'thesis'), timeout_s=20.0))
+    assert run.collisions == 0
+    if not run.reached:
+        assert run.stuck_events > 0
+
+
+def test_unreachable_goal_is_aborted_with_reason():
+    robot = load_robot('omni')
+    world = load_world(os.path.join(MAPS, 'world_arena.yaml'))
+    nav = nav_config(robot, 'improved')
+    nav.goal_tolerance_m = 0.0
+    run = run_scenario(Scenario(robot, (0.0, -1.0, 0.0), [(4.45, -1.0, 0.0)], world=world, nav=nav,
+                                timeout_s=20.0))
+    assert not run.reached
+    assert run.failure.startswith('goal_blocked')
