@@ -59,9 +59,9 @@ def test_vectorised_line_costs_equal_the_loop():
     grid.data[rng.random(grid.data.shape) < 0.02] = -1
     ang = np.linspace(-math.pi, math.pi, 360, endpoint=False)
     ex, ey = 1.5 + 1.2 * np.cos(ang), 1.5 + 1.2 * np.sin(ang)
+    args = (grid.data, grid.origin, 0.05, (1.5, 1.5), ex, ey, 7.0)
     for how in ('max', 'sum'):
-        np.testing.assert_allclose(line_costs(grid.data, grid.origin, 0.05, (1.5, 1.5), ex, ey, 7.0, how),
-                                   line_costs_loop(grid.data, grid.origin, 0.05, (1.5, 1.5), ex, ey, 7.0, how))
+        np.testing.assert_allclose(line_costs(*args, how), line_costs_loop(*args, how))
 
 
 def test_clear_direction_passes_subgoal_through():
