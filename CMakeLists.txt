@@ -7,6 +7,7 @@ catkin_python_setup()
 
 generate_dynamic_reconfigure_options(
   cfg/PositionController.cfg
+  cfg/SpatialHorizon.cfg
 )
 
 catkin_package(
@@ -14,10 +15,14 @@ catkin_package(
 )
 
 catkin_install_python(PROGRAMS
+  scripts/global_planner
+  scripts/local_costmap
   scripts/map_server
   scripts/pid_controller
   scripts/simulator
+  scripts/spatial_horizon
   scripts/step_experiment
+  scripts/vfh
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 

@@ -14,6 +14,9 @@
   <arg name="latency" default="0.0" doc="delay of pose and scan [s]"/>
   <arg name="rviz" default="false" doc="open RViz with rviz/omni_nav.rviz"/>
   <arg name="kp" default="" doc="override Kp on x, y and theta; empty = the robot YAML's"/>
+  <arg name="navigation" default="true" doc="start the navigation layer (planner, horizon, costmap, VFH)"/>
+  <arg name="vfh" default="improved" doc="improved | thesis | off"/>
+  <arg name="lookahead" default="1.0" doc="spatial horizon look-ahead [m]"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
 
@@ -35,6 +38,12 @@
   <include file="$(find omni_nav)/launch/controller.launch">
     <arg name="robot" value="$(arg robot)"/>
     <arg name="kp" value="$(arg kp)"/>
+  </include>
+
+  <include if="$(arg navigation)" file="$(find omni_nav)/launch/navigation.launch">
+    <arg name="robot" value="$(arg robot)"/>
+    <arg name="vfh" value="$(arg vfh)"/>
+    <arg name="lookahead" value="$(arg lookahead)"/>
   </include>
 
   <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find omni_nav)/rviz/omni_nav.rviz"/>

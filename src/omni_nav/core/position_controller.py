@@ -133,12 +133,18 @@ class PositionController:
                 pid.set_gains(params.gains(axis))
 
     def set_waypoints(self, waypoints):
-        """Follow ``waypoints`` (Pose2D list) from the first; empty list stops."""
+        """Follow ``waypoints`` (Pose2D list) from the first; empty list stops.
+
+        Sending the waypoints just reached again changes nothing, so a
+        set-point republished at a steady rate does not restart the robot.
+        """
         poses = [Pose2D(*w) for w in waypoints]
         for pose in poses:
             if not pose.is_finite():
                 raise ValueError('waypoint %r is not finite' % (pose,))
         with self._lock:
+            if self.status == REACHED and poses == self.waypoints:
+                return                       # the same goal again: still reached
             if self.status != MOVING:
                 self._reset_pids()
             self.waypoints = poses

@@ -34,8 +34,8 @@ class HorizonParams:
     mode: str = CONTINUOUS                # continuous | stepwise
     subgoal_orientation: str = 'goal'     # goal | tangent (intermediate subgoals)
     subgoal_reached_m: float = 0.15       # stepwise: next subgoal within this distance
-    xy_tolerance_m: float = 0.05          # goal reached
-    yaw_tolerance_rad: float = 0.05
+    xy_tolerance_m: float = 0.1           # goal reached (the action succeeds)
+    yaw_tolerance_rad: float = 0.1
     max_path_deviation_m: float = 0.8     # replan when farther from the path
     progress_timeout_s: float = 8.0       # replan when no progress for this long
     min_progress_m: float = 0.1           # ... of at least this much [m]

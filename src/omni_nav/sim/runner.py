@@ -203,8 +203,7 @@ class _Stack:
         if self.controller.active_waypoint is None or \
                 math.dist(self.controller.active_waypoint[:2], setpoint[:2]) > 1e-6 or \
                 abs(self.controller.active_waypoint[2] - setpoint[2]) > 1e-9:
-            if not (self.controller.status == REACHED and setpoint == self.goal):
-                self.controller.set_goal(setpoint)
+            self.controller.set_goal(setpoint)
 
     def on_control_tick(self, now, dt):
         if self.pose is None or now - self.pose_time > POSE_TIMEOUT_S:

@@ -1,0 +1,43 @@
+"""tf2 helpers shared by the navigation nodes: poses into the fixed frame."""
+import rospy
+import tf2_geometry_msgs  # noqa: F401  (registers PoseStamped with tf2)
+import tf2_ros
+
+from omni_nav.core.geometry import Pose2D, yaw_from_quaternion
+from omni_nav.ros import conversions as conv
+
+
+class FrameError(RuntimeError):
+    """A pose cannot be expressed in the fixed frame."""
+
+
+class FrameTransformer:
+    """A tf2 buffer and listener, and the node's fixed frame."""
+
+    def __init__(self, fixed_frame='map'):
+        self.fixed_frame = fixed_frame
+        self.buffer = tf2_ros.Buffer(rospy.Duration(10.0))
+        self.listener = tf2_ros.TransformListener(self.buffer)
+
+    def to_fixed(self, msg, timeout_s=0.2):
+        """PoseStamped -> Pose2D in the fixed frame (empty frame = already fixed)."""
+        frame = msg.header.frame_id.lstrip('/')
+        if frame in ('', self.fixed_frame):
+            return conv.pose2d_from_msg(msg)[1]
+        try:
+            moved = self.buffer.transform(msg, self.fixed_frame, rospy.Duration(timeout_s))
+        except (tf2_ros.LookupException, tf2_ros.ConnectivityException,
+                tf2_ros.ExtrapolationException, tf2_ros.TransformException) as err:
+            raise FrameError('no transform from %r to %r: %s' % (frame, self.fixed_frame, err)) from None
+        return conv.pose2d_from_msg(moved)[1]
+
+    def lookup_pose(self, child, stamp=None, timeout_s=0.1):
+        """Pose2D of frame ``child`` in the fixed frame (latest when stamp is None)."""
+        try:
+            tf = self.buffer.lookup_transform(self.fixed_frame, child, stamp or rospy.Time(0),
+                                              rospy.Duration(timeout_s))
+        except (tf2_ros.LookupException, tf2_ros.ConnectivityException,
+                tf2_ros.ExtrapolationException, tf2_ros.TransformException) as err:
+            raise FrameError('no transform from %r to %r: %s' % (child, self.fixed_frame, err)) from None
+        t, q = tf.transform.translation, tf.transform.rotation
+        return Pose2D(t.x, t.y, yaw_from_quaternion(q.x, q.y, q.z, q.w))

@@ -1,0 +1,87 @@
+"""local_costmap node: a rolling costmap_2d-style window from the laser scan.
+
+| parameter | default | meaning |
+|---|---|---|
+| ~robot | omni | robot YAML: the inscribed radius |
+| ~width, ~height, ~resolution | 6.0, 6.0, 0.05 | window [m] |
+| ~inflation_radius, ~cost_scaling_factor | max(0.55, r + 0.1), 10.0 | costmap_2d inflation |
+| ~obstacle_range, ~raytrace_range | 5.0, 6.0 | mark / clear ranges [m] |
+| ~decay_time | 0.0 | forget obstacles unseen for [s], 0 = never |
+| ~track_unknown | false | never-seen cells -1 (true) or free |
+| ~publish_rate | 7.0 | OccupancyGrid rate [Hz] |
+| ~frame_id, ~base_frame | map, base_link | fixed frame and robot frame |
+
+Topics: subscribes ``scan`` (LaserScan); tf fixed frame -> laser and base
+frame; publishes ``local_costmap`` (nav_msgs/OccupancyGrid with costmap_2d's
+0..100 / -1 values, in the fixed frame).  A scan that is empty or holds no
+valid range is skipped with a throttled warning.
+"""
+import threading
+
+import numpy as np
+import rospy
+from nav_msgs.msg import OccupancyGrid
+from sensor_msgs.msg import LaserScan
+
+from omni_nav.core.local_costmap import LocalCostmap, LocalCostmapParams
+from omni_nav.core.robot import load_robot
+from omni_nav.ros import conversions as conv
+from omni_nav.ros.frames import FrameError, FrameTransformer
+from omni_nav.ros.params import ParamError, get_float, run_node
+
+
+class LocalCostmapNode:
+    """Integrates scans, publishes the window."""
+
+    def __init__(self):
+        robot = load_robot(rospy.get_param('~robot', 'omni'))
+        r = robot.inscribed_radius_m
+        try:
+            params = LocalCostmapParams(
+                width_m=get_float('width', 6.0), height_m=get_float('height', 6.0),
+                resolution=get_float('resolution', 0.05), inscribed_radius_m=r,
+                inflation_radius_m=get_float('inflation_radius', max(0.55, r + 0.1)),
+                cost_scaling_factor=get_float('cost_scaling_factor', 10.0),
+                obstacle_range_m=get_float('obstacle_range', 5.0),
+                raytrace_range_m=get_float('raytrace_range', 6.0),
+                decay_time_s=get_float('decay_time', 0.0),
+                track_unknown=bool(rospy.get_param('~track_unknown', False))).validate()
+        except ValueError as err:
+            raise ParamError(str(err)) from None
+        self.costmap = LocalCostmap(params)
+        self.frames = FrameTransformer(rospy.get_param('~frame_id', 'map'))
+        self.base_frame = rospy.get_param('~base_frame', 'base_link')
+        self.lock = threading.Lock()
+        self.stamp = None
+        self.pub = rospy.Publisher('local_costmap', OccupancyGrid, queue_size=1)
+        rospy.Subscriber('scan', LaserScan, self.on_scan, queue_size=1)
+        rospy.Timer(rospy.Duration(1.0 / get_float('publish_rate', 7.0, minimum=0.1)), self.on_timer)
+
+    def on_scan(self, msg):
+        ranges = np.asarray(msg.ranges, dtype=float)
+        valid = np.isfinite(ranges) & (ranges >= msg.range_min) & (ranges <= msg.range_max)
+        if ranges.size == 0 or not (valid.any() or np.isposinf(ranges).any()):
+            rospy.logwarn_throttle(2.0, 'local_costmap: scan with no valid range; skipped')
+            return
+        try:
+            laser = self.frames.lookup_pose(msg.header.frame_id, msg.header.stamp)
+            robot = self.frames.lookup_pose(self.base_frame, msg.header.stamp)
+        except FrameError as err:
+            rospy.logwarn_throttle(2.0, 'local_costmap: %s' % err)
+            return
+        ranges[np.isnan(ranges)] = -np.inf
+        angles = msg.angle_min + msg.angle_increment * np.arange(ranges.size)
+        with self.lock:
+            self.costmap.update(ranges, angles, laser, robot[:2], msg.header.stamp.to_sec(), msg.range_min)
+            self.stamp = msg.header.stamp
+
+    def on_timer(self, _event):
+        with self.lock:
+            if self.stamp is None:
+                return
+            grid, stamp = self.costmap.grid(), self.stamp
+        self.pub.publish(conv.occupancy_grid_msg(grid, self.frames.fixed_frame, stamp))
+
+
+def main():
+    run_node('local_costmap', LocalCostmapNode)

@@ -1,0 +1,249 @@
+"""spatial_horizon node: goals, the global plan, and subgoals at look-ahead L.
+
+Thesis section 6.2.  Goals come from ``/move_base_simple/goal`` (RViz's
+"2D Nav Goal") and from the ``move_base`` action (move_base_msgs/MoveBaseAction,
+so move_base clients work unchanged).  The node calls ``make_plan``
+(nav_msgs/GetPlan: the embedded global_planner or a real move_base), then
+publishes a subgoal on the path every cycle and replans when the robot
+leaves the path, makes no progress, the VFH filter is blocked, or on a
+period.  The action succeeds when the controller has reached the goal
+within the xy and yaw tolerances, aborts with a text that says why,
+is preempted by a new goal; a cancel holds the robot where it is.
+
+| parameter | default | meaning |
+|---|---|---|
+| ~rate | 10.0 | subgoal rate [Hz] |
+| ~make_plan_service | move_base/make_plan | GetPlan service to call |
+| ~plan_tolerance | 0.5 | GetPlan tolerance [m] |
+| ~goal_timeout | 0.0 | abort after this long [s], 0 = never |
+| ~pose_timeout | 0.5 | the pose is stale after [s] |
+| ~frame_id | map | fixed frame |
+| lookahead_m ... max_replan_failures | cfg/SpatialHorizon.cfg | dynamic_reconfigure, see README |
+
+Topics: subscribes ``pose`` / ``odom``, ``/move_base_simple/goal``,
+``pid_controller/status``, ``vfh/status``, ``global_planner/status``;
+publishes ``subgoal`` (PoseStamped), ``~global_plan`` (Path), ``~status``
+(String).  Action server ``move_base``.
+"""
+import threading
+
+import actionlib
+import rospy
+from actionlib_msgs.msg import GoalID
+from dynamic_reconfigure.server import Server
+from geometry_msgs.msg import PoseStamped
+from move_base_msgs.msg import MoveBaseAction, MoveBaseActionGoal, MoveBaseFeedback, MoveBaseResult
+from nav_msgs.msg import Odometry, Path
+from nav_msgs.srv import GetPlan, GetPlanRequest
+from std_msgs.msg import String
+
+from omni_nav.cfg import SpatialHorizonConfig
+from omni_nav.core.planner import path_length
+from omni_nav.core.spatial_horizon import HorizonParams, SpatialHorizon
+from omni_nav.ros import conversions as conv
+from omni_nav.ros.frames import FrameError, FrameTransformer
+from omni_nav.ros.params import get_float, run_node
+
+CONFIG_KEYS = ('lookahead_m', 'mode', 'subgoal_orientation', 'subgoal_reached_m', 'xy_tolerance_m',
+               'yaw_tolerance_rad', 'max_path_deviation_m', 'progress_timeout_s', 'replan_period_s',
+               'switch_ratio', 'blocked_replan_period_s', 'max_replan_failures')
+
+
+class GoalAborted(Exception):
+    """The current goal cannot be pursued; the message is the action's text."""
+
+
+class SpatialHorizonNode:
+    """Action server around a SpatialHorizon."""
+
+    def __init__(self):
+        self.rate = get_float('rate', 10.0, minimum=1.0, maximum=100.0)
+        self.plan_tolerance = get_float('plan_tolerance', 0.5, minimum=0.0)
+        self.goal_timeout = get_float('goal_timeout', 0.0, minimum=0.0)
+        self.pose_timeout = get_float('pose_timeout', 0.5, minimum=0.01)
+        self.frames = FrameTransformer(rospy.get_param('~frame_id', 'map'))
+        self.horizon = SpatialHorizon()
+        self.replan_on_blocked = True
+        self.lock = threading.Lock()
+        self.pose = self.pose_time = None
+        self.controller_status = None
+        self.vfh_status = None
+        self.planner_status = ''
+        self.reconfigure = Server(SpatialHorizonConfig, self.on_reconfigure)
+        service = rospy.get_param('~make_plan_service', 'move_base/make_plan')
+        self.make_plan = rospy.ServiceProxy(service, GetPlan)
+        self.subgoal_pub = rospy.Publisher('subgoal', PoseStamped, queue_size=1)
+        self.plan_pub = rospy.Publisher('~global_plan', Path, queue_size=1, latch=True)
+        self.status_pub = rospy.Publisher('~status', String, queue_size=1, latch=True)
+        self.action_goal_pub = rospy.Publisher('move_base/goal', MoveBaseActionGoal, queue_size=1)
+        rospy.Subscriber('pose', PoseStamped, self.on_pose, queue_size=1)
+        rospy.Subscriber('odom', Odometry, self.on_pose, queue_size=1)
+        rospy.Subscriber('pid_controller/status', String, self.on_controller_status, queue_size=5)
+        rospy.Subscriber('vfh/status', String, self.on_vfh_status, queue_size=5)
+        rospy.Subscriber('global_planner/status', String, self.on_planner_status, queue_size=5)
+        rospy.Subscriber('/move_base_simple/goal', PoseStamped, self.on_simple_goal, queue_size=1)
+        self.server = actionlib.SimpleActionServer('move_base', MoveBaseAction, self.execute, auto_start=False)
+        self.server.start()
+        self.status_pub.publish(String(data='idle'))
+
+    # -- inputs -----------------------------------------------------------
+    def on_reconfigure(self, config, _level):
+        try:
+            params = HorizonParams(**{k: config[k] for k in CONFIG_KEYS}).validate()
+        except ValueError as err:
+            rospy.logerr('spatial_horizon: refused reconfiguration: %s', err)
+            for key in CONFIG_KEYS:
+                config[key] = getattr(self.horizon.params, key)
+            config['replan_on_blocked'] = self.replan_on_blocked
+            return config
+        with self.lock:
+            self.horizon.set_params(params)
+            self.replan_on_blocked = bool(config['replan_on_blocked'])
+        return config
+
+    def on_pose(self, msg):
+        frame, pose = conv.pose2d_from_msg(msg)
+        if pose.is_finite() and frame.lstrip('/') in ('', self.frames.fixed_frame):
+            self.pose, self.pose_time = pose, rospy.get_time()
+
+    def on_controller_status(self, msg):
+        self.controller_status = msg.data
+
+    def on_vfh_status(self, msg):
+        self.vfh_status = msg.data
+
+    def on_planner_status(self, msg):
+        self.planner_status = msg.data
+
+    def on_simple_goal(self, msg):
+        """RViz's 2D Nav Goal: forward it to our own action server, as move_base does."""
+        action_goal = MoveBaseActionGoal()
+        action_goal.header.stamp = rospy.Time.now()
+        action_goal.goal_id = GoalID(stamp=action_goal.header.stamp)
+        action_goal.goal.target_pose = msg
+        self.action_goal_pub.publish(action_goal)
+
+    # -- the goal loop ------------------------------------------------------
+    def pose_fresh(self):
+        return self.pose is not None and rospy.get_time() - self.pose_time <= self.pose_timeout
+
+    def plan(self, goal, reason):
+        request = GetPlanRequest(goal=conv.pose_stamped(goal, self.frames.fixed_frame, rospy.Time.now()),
+                                 tolerance=self.plan_tolerance)
+        request.start.header.frame_id = self.frames.fixed_frame
+        request.start.pose = conv.pose_stamped(self.pose, self.frames.fixed_frame, rospy.Time.now()).pose
+        try:
+            response = self.make_plan.call(request)
+        except (rospy.ServiceException, rospy.ROSException) as err:
+            return None, 'make_plan call failed: %s' % err
+        if not response.plan.poses:
+            rospy.sleep(0.05)       # let the planner's status arrive
+            why = self.planner_status if self.planner_status not in ('', 'ok') else 'empty plan'
+            return None, 'Failed to find a valid plan (%s)' % why
+        return response.plan, reason
+
+    def hold(self):
+        """Stop where the robot is: the current pose as the subgoal."""
+        if self.pose is not None:
+            self.subgoal_pub.publish(conv.pose_stamped(self.pose, self.frames.fixed_frame, rospy.Time.now()))
+
+    def finish(self, outcome, text):
+        self.status_pub.publish(String(data='%s: %s' % (outcome, text) if text else outcome))
+        if outcome == 'succeeded':
+            self.server.set_succeeded(MoveBaseResult(), text)
+        elif outcome == 'preempted':
+            self.server.set_preempted(MoveBaseResult(), text)
+        else:
+            self.hold()
+            rospy.logerr('spatial_horizon: goal aborted: %s', text)
+            self.server.set_aborted(MoveBaseResult(), text)
+
+    def execute(self, action_goal):
+        try:
+            outcome, text = self.pursue(action_goal.target_pose)
+        except GoalAborted as err:
+            outcome, text = 'aborted', str(err)
+        self.finish(outcome, text)
+
+    def target_of(self, msg):
+        pose = conv.pose2d_from_msg(msg)[1]
+        if not pose.is_finite():
+            raise GoalAborted('goal is not finite: %r' % (tuple(pose),))
+        try:
+            return self.frames.to_fixed(msg)
+        except FrameError as err:
+            raise GoalAborted(str(err)) from None
+
+    def pursue(self, target_msg):
+        goal = self.target_of(target_msg)
+        rospy.loginfo('spatial_horizon: new goal (%.2f, %.2f, %.2f)', *goal)
+        self.status_pub.publish(String(data='planning'))
+        start_time = rospy.get_time()
+        rate = rospy.Rate(self.rate)
+        while not self.pose_fresh():
+            if self.server.is_preempt_requested():
+                return 'preempted', ''
+            if rospy.get_time() - start_time > 5.0:
+                raise GoalAborted('no robot pose on %s' % rospy.resolve_name('pose'))
+            rate.sleep()
+        path, why = self.plan(goal, 'new_goal')
+        if path is None:
+            raise GoalAborted(why)
+        self.adopt(path, goal)
+        failures = 0
+        self.status_pub.publish(String(data='active'))
+        while not rospy.is_shutdown():
+            if self.server.is_preempt_requested():
+                if not self.server.is_new_goal_available():
+                    self.hold()
+                return 'preempted', 'cancelled' if not self.server.is_new_goal_available() else 'new goal'
+            now = rospy.get_time()
+            if self.goal_timeout > 0 and now - start_time > self.goal_timeout:
+                raise GoalAborted('goal not reached within %.0f s' % self.goal_timeout)
+            if self.pose_fresh():
+                with self.lock:
+                    subgoal = self.horizon.update(self.pose, now)
+                    blocked = self.replan_on_blocked and self.vfh_status in ('detour', 'stuck')
+                    reason = self.horizon.replan_reason(self.pose, now, blocked)
+                self.subgoal_pub.publish(conv.pose_stamped(subgoal, self.frames.fixed_frame, rospy.Time.now()))
+                self.server.publish_feedback(MoveBaseFeedback(
+                    base_position=conv.pose_stamped(self.pose, self.frames.fixed_frame, rospy.Time.now())))
+                if subgoal == self.horizon.goal and self.controller_status == 'reached' \
+                        and self.horizon.goal_reached(self.pose):
+                    return 'succeeded', 'goal reached'
+                if reason is not None:
+                    failures = self.replan(goal, reason, failures)
+            rate.sleep()
+        return 'aborted', 'shutting down'
+
+    def replan(self, goal, reason, failures):
+        path, why = self.plan(goal, reason)
+        if path is None:
+            failures += 1
+            rospy.logwarn('spatial_horizon: replan (%s) failed %d times: %s', reason, failures, why)
+            if failures >= self.horizon.params.max_replan_failures:
+                raise GoalAborted('%s after %d failed replans' % (why, failures))
+            with self.lock:
+                self.horizon.path_time = rospy.get_time()
+            return failures
+        length = path_length(conv.poses_from_path(path))
+        with self.lock:
+            accept = self.horizon.accept_replan(reason, length, self.pose)
+        if accept:
+            rospy.loginfo('spatial_horizon: replanned (%s), %.2f m', reason, length)
+            self.adopt(path, goal)
+        else:
+            with self.lock:
+                self.horizon.path_time = rospy.get_time()
+        return 0
+
+    def adopt(self, path, goal):
+        """Follow ``path``; its end is the goal (the planner may have moved a blocked goal)."""
+        poses = conv.poses_from_path(path)
+        with self.lock:
+            self.horizon.set_path(poses, (poses[-1].x, poses[-1].y, goal.theta), rospy.get_time())
+        self.plan_pub.publish(path)
+
+
+def main():
+    run_node('spatial_horizon', SpatialHorizonNode)

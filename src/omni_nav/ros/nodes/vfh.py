@@ -1,0 +1,198 @@
+"""vfh node: the obstacle filter between the spatial horizon and the controller.
+
+Thesis section 6.3.1 (``~variant: thesis``) or with the improvements of
+``omni_nav.core.vfh`` (``improved``, the default): footprint-aware line
+costs, hysteresis, a preference for the previous direction, escape.  With
+``~enabled`` false the subgoal passes straight through.
+
+| parameter | default | meaning |
+|---|---|---|
+| ~robot | omni | robot YAML: footprint radii of the improved variant |
+| ~variant | improved | thesis or improved |
+| ~enabled | true | false: subgoal -> setpoint unchanged |
+| ~cost_threshold | 50 | lines at or above are blocked (0..100) |
+| ~min_radius, ~radius_step | 0.3, 0.2 | radius shrinking [m] |
+| ~rate | 10.0 | evaluations [Hz] |
+| ~max_costmap_age | 1.0 | older costmap -> hold position [s] |
+| ~subgoal_timeout | 0.5 | no fresh subgoal -> publish nothing [s] |
+| ~pose_timeout | 0.2 | [s] |
+| ~costmap_topic | local_costmap | a real move_base: move_base/local_costmap/costmap (updates too) |
+| ~frame_id | map | fixed frame of costmap, subgoal and pose |
+
+Topics: subscribes ``subgoal``, ``pose``/``odom``, the costmap and its
+``_updates`` (map_msgs/OccupancyGridUpdate); publishes ``setpoint``
+(PoseStamped), ``~status`` (String: clear, detour, stuck, hold, idle,
+disabled) and ``~rays`` (visualization_msgs/MarkerArray).
+"""
+import math
+import threading
+
+import numpy as np
+import rospy
+from geometry_msgs.msg import Point, PoseStamped
+from map_msgs.msg import OccupancyGridUpdate
+from nav_msgs.msg import OccupancyGrid, Odometry
+from std_msgs.msg import ColorRGBA, String
+from visualization_msgs.msg import Marker, MarkerArray
+
+from omni_nav.core.grid_map import GridMap
+from omni_nav.core.robot import load_robot
+from omni_nav.core.vfh import STUCK, VfhFilter, preset
+from omni_nav.ros import conversions as conv
+from omni_nav.ros.params import ParamError, get_choice, get_float, run_node
+
+OVERRIDES = {'cost_threshold': 'cost_threshold', 'min_radius': 'min_radius_m',
+             'radius_step': 'radius_step_m', 'max_radius': 'max_radius_m',
+             'footprint_radius': 'footprint_radius_m', 'previous_weight': 'previous_weight',
+             'unknown_cost': 'unknown_cost'}
+
+
+def vfh_params_from_ros(robot):
+    params = preset(get_choice('variant', 'improved', ('thesis', 'improved')), robot)
+    changes = {field: get_float(name, getattr(params, field)) for name, field in OVERRIDES.items()}
+    for flag in ('hysteresis', 'escape', 'enabled'):
+        changes[flag] = bool(rospy.get_param('~' + flag, getattr(params, flag)))
+    try:
+        return params.with_values(**changes)
+    except ValueError as err:
+        raise ParamError(str(err)) from None
+
+
+def cost_colour(cost, threshold):
+    """Green (free) to red (at the threshold and above)."""
+    f = min(max(cost / threshold, 0.0), 1.0) if threshold > 0 else 1.0
+    return ColorRGBA(f, 1.0 - f, 0.0, 0.8)
+
+
+class VfhNode:
+    """Runs the filter on a timer with the newest subgoal, pose and costmap."""
+
+    def __init__(self):
+        robot = load_robot(rospy.get_param('~robot', 'omni'))
+        self.filter = VfhFilter(vfh_params_from_ros(robot))
+        self.frame_id = rospy.get_param('~frame_id', 'map')
+        self.max_costmap_age = get_float('max_costmap_age', 1.0, minimum=0.01)
+        self.subgoal_timeout = get_float('subgoal_timeout', 0.5, minimum=0.01)
+        self.pose_timeout = get_float('pose_timeout', 0.2, minimum=0.01)
+        self.lock = threading.Lock()
+        self.grid = self.grid_time = None
+        self.subgoal = self.subgoal_time = None
+        self.pose = self.pose_time = None
+        self.status = None
+        self.setpoint_pub = rospy.Publisher('setpoint', PoseStamped, queue_size=1)
+        self.status_pub = rospy.Publisher('~status', String, queue_size=1, latch=True)
+        self.rays_pub = rospy.Publisher('~rays', MarkerArray, queue_size=1)
+        topic = rospy.get_param('~costmap_topic', 'local_costmap')
+        rospy.Subscriber(topic, OccupancyGrid, self.on_costmap, queue_size=1)
+        rospy.Subscriber(topic + '_updates', OccupancyGridUpdate, self.on_costmap_update, queue_size=5)
+        rospy.Subscriber('subgoal', PoseStamped, self.on_subgoal, queue_size=1)
+        rospy.Subscriber('pose', PoseStamped, self.on_pose, queue_size=1)
+        rospy.Subscriber('odom', Odometry, self.on_pose, queue_size=1)
+        self.publish_status('idle')
+        rospy.Timer(rospy.Duration(1.0 / get_float('rate', 10.0, minimum=1.0)), self.on_timer)
+
+    def in_frame(self, frame, what):
+        if frame.lstrip('/') in ('', self.frame_id):
+            return True
+        rospy.logwarn_throttle(2.0, 'vfh: %s in frame %r, expected %r; ignored' % (what, frame, self.frame_id))
+        return False
+
+    def on_costmap(self, msg):
+        if not self.in_frame(msg.header.frame_id, 'costmap'):
+            with self.lock:
+                self.grid = None
+            return
+        with self.lock:
+            self.grid = conv.grid_from_msg(msg)
+            self.grid_time = rospy.get_time()
+
+    def on_costmap_update(self, msg):
+        """Patch the costmap as costmap_2d's costmap_updates describe."""
+        with self.lock:
+            if self.grid is None:
+                return
+            patch = np.asarray(msg.data, dtype=np.int8).reshape((msg.height, msg.width))
+            data = self.grid.data.copy()
+            data[msg.y:msg.y + msg.height, msg.x:msg.x + msg.width] = patch
+            self.grid = GridMap(data, self.grid.resolution, self.grid.origin)
+            self.grid_time = rospy.get_time()
+
+    def on_subgoal(self, msg):
+        frame, pose = conv.pose2d_from_msg(msg)
+        if pose.is_finite() and self.in_frame(frame, 'subgoal'):
+            self.subgoal, self.subgoal_time = pose, rospy.get_time()
+
+    def on_pose(self, msg):
+        frame, pose = conv.pose2d_from_msg(msg)
+        if pose.is_finite() and self.in_frame(frame, 'pose'):
+            self.pose, self.pose_time = pose, rospy.get_time()
+
+    def publish_status(self, status):
+        if status != self.status:
+            self.status = status
+            self.status_pub.publish(String(data=status))
+
+    def publish_setpoint(self, pose):
+        self.setpoint_pub.publish(conv.pose_stamped(pose, self.frame_id, rospy.Time.now()))
+
+    def on_timer(self, _event):
+        now = rospy.get_time()
+        with self.lock:
+            subgoal, pose, grid = self.subgoal, self.pose, self.grid
+            grid_age = now - self.grid_time if self.grid_time is not None else math.inf
+        if subgoal is None or now - self.subgoal_time > self.subgoal_timeout:
+            self.publish_status('idle')
+            return
+        if pose is None or now - self.pose_time > self.pose_timeout:
+            return
+        params = self.filter.params
+        if not params.enabled or pose.distance_to(subgoal) < params.min_radius_m:
+            self.publish_setpoint(subgoal)
+            self.publish_status('disabled' if not params.enabled else 'clear')
+            return
+        if grid is None or grid_age > self.max_costmap_age:
+            rospy.logwarn_throttle(2.0, 'vfh: no costmap for %.1f s; holding position' % grid_age)
+            self.publish_setpoint(pose)
+            self.publish_status('hold')
+            return
+        result = self.filter.filter(grid, pose, subgoal)
+        if result.status == STUCK:
+            rospy.logerr_throttle(2.0, 'vfh: no free direction down to %.2f m; holding position'
+                                  % params.min_radius_m)
+        self.publish_setpoint(result.setpoint)
+        self.publish_status(result.status)
+        if self.rays_pub.get_num_connections() > 0:
+            self.rays_pub.publish(self.markers(pose, result))
+
+    def markers(self, pose, result):
+        stamp = rospy.Time.now()
+        out = MarkerArray()
+        rays = Marker(type=Marker.LINE_LIST, ns='vfh_rays', id=0, action=Marker.ADD)
+        circle = Marker(type=Marker.LINE_STRIP, ns='vfh_circle', id=1, action=Marker.ADD)
+        chosen = Marker(type=Marker.ARROW, ns='vfh_choice', id=2, action=Marker.ADD)
+        for m in (rays, circle, chosen):
+            m.header.frame_id, m.header.stamp = self.frame_id, stamp
+            m.pose.orientation.w = 1.0
+        rays.scale.x, circle.scale.x = 0.005, 0.01
+        chosen.scale.x, chosen.scale.y, chosen.scale.z = 0.04, 0.08, 0.08
+        circle.color = ColorRGBA(0.2, 0.4, 1.0, 0.8)
+        chosen.color = ColorRGBA(1.0, 1.0, 1.0, 1.0)
+        centre = Point(pose.x, pose.y, 0.05)
+        for angle, cost in zip(result.angles[::2], result.costs[::2]):
+            end = Point(pose.x + result.radius_m * math.cos(angle), pose.y + result.radius_m * math.sin(angle), 0.05)
+            colour = cost_colour(cost, self.filter.params.cost_threshold)
+            rays.points += [centre, end]
+            rays.colors += [colour, colour]
+            circle.points.append(end)
+        if circle.points:
+            circle.points.append(circle.points[0])
+        if math.isfinite(result.direction_rad):
+            chosen.points = [centre, Point(result.setpoint.x, result.setpoint.y, 0.05)]
+        else:
+            chosen.action = Marker.DELETE
+        out.markers = [rays, circle, chosen]
+        return out
+
+
+def main():
+    run_node('vfh', VfhNode)
