@@ -17,7 +17,8 @@ DEBS := ros-core-dev catkin python3-rospy python3-rostest python3-roslaunch pyth
 	python3-actionlib python3-move-base-msgs python3-nav-msgs python3-geometry-msgs \
 	python3-sensor-msgs python3-visualization-msgs python3-diagnostic-msgs python3-map-msgs \
 	python3-std-msgs python3-numpy python3-scipy python3-serial python3-yaml python3-pil \
-	python3-matplotlib python3-numba python3-pytest python3-hypothesis flake8 catkin-lint rosbash
+	python3-matplotlib python3-numba python3-tf2-geometry-msgs python3-skimage python3-pytest \
+	python3-hypothesis flake8 catkin-lint rosbash
 
 .PHONY: all setup debs build test unit lint catkin-lint rostest demo bench clean
 
@@ -55,12 +56,7 @@ unit: build
 
 rostest: build
 	@echo "== rostest (real rosmaster and roslaunch)"
-	@$(ENV) status=0; for t in test/ros/*.test; do \
-	  echo "-- rostest $$t"; \
-	  rostest --text omni_nav $$(basename $$t) > $(BUILD)/$$(basename $$t).log 2>&1; rc=$$?; \
-	  grep -E '^(SUMMARY|RESULT|\s*\* (TESTS|ERRORS|FAILURES))' $(BUILD)/$$(basename $$t).log; \
-	  if [ $$rc -ne 0 ]; then status=1; tail -60 $(BUILD)/$$(basename $$t).log; fi; \
-	done; exit $$status
+	@$(ENV) test/ros/run_rostests.sh $(BUILD) $(ROSTESTS)
 
 test: lint catkin-lint unit rostest
 

@@ -82,7 +82,8 @@ class SpatialHorizonNode:
         rospy.Subscriber('vfh/status', String, self.on_vfh_status, queue_size=5)
         rospy.Subscriber('global_planner/status', String, self.on_planner_status, queue_size=5)
         rospy.Subscriber('/move_base_simple/goal', PoseStamped, self.on_simple_goal, queue_size=1)
-        self.server = actionlib.SimpleActionServer('move_base', MoveBaseAction, self.execute, auto_start=False)
+        self.server = actionlib.SimpleActionServer('move_base', MoveBaseAction, self.execute,
+                                                   auto_start=False)
         self.server.start()
         self.status_pub.publish(String(data='idle'))
 
@@ -205,7 +206,8 @@ class SpatialHorizonNode:
                     subgoal = self.horizon.update(self.pose, now)
                     blocked = self.replan_on_blocked and self.vfh_status in ('detour', 'stuck')
                     reason = self.horizon.replan_reason(self.pose, now, blocked)
-                self.subgoal_pub.publish(conv.pose_stamped(subgoal, self.frames.fixed_frame, rospy.Time.now()))
+                stamp = rospy.Time.now()
+                self.subgoal_pub.publish(conv.pose_stamped(subgoal, self.frames.fixed_frame, stamp))
                 self.server.publish_feedback(MoveBaseFeedback(
                     base_position=conv.pose_stamped(self.pose, self.frames.fixed_frame, rospy.Time.now())))
                 if subgoal == self.horizon.goal and self.controller_status == 'reached' \

@@ -94,7 +94,8 @@ class VfhNode:
     def in_frame(self, frame, what):
         if frame.lstrip('/') in ('', self.frame_id):
             return True
-        rospy.logwarn_throttle(2.0, 'vfh: %s in frame %r, expected %r; ignored' % (what, frame, self.frame_id))
+        rospy.logwarn_throttle(2.0, 'vfh: %s in frame %r, expected %r; ignored'
+                               % (what, frame, self.frame_id))
         return False
 
     def on_costmap(self, msg):
@@ -179,7 +180,8 @@ class VfhNode:
         chosen.color = ColorRGBA(1.0, 1.0, 1.0, 1.0)
         centre = Point(pose.x, pose.y, 0.05)
         for angle, cost in zip(result.angles[::2], result.costs[::2]):
-            end = Point(pose.x + result.radius_m * math.cos(angle), pose.y + result.radius_m * math.sin(angle), 0.05)
+            end = Point(pose.x + result.radius_m * math.cos(angle),
+                        pose.y + result.radius_m * math.sin(angle), 0.05)
             colour = cost_colour(cost, self.filter.params.cost_threshold)
             rays.points += [centre, end]
             rays.colors += [colour, colour]

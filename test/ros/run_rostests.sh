@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Run every rostest of omni_nav, print each summary and one closing count line.
+# Usage: run_rostests.sh LOG_DIR [TEST ...]   (inside a sourced catkin workspace)
+set -u
+log_dir=$1; shift
+tests=("$@")
+[ ${#tests[@]} -gt 0 ] || tests=($(cd "$(dirname "$0")" && ls *.test))
+passed=0; failed=0; status=0
+for t in "${tests[@]}"; do
+  name=$(basename "$t")
+  log="$log_dir/$name.log"
+  echo "-- rostest $name"
+  rostest --text omni_nav "$name" > "$log" 2>&1
+  rc=$?
+  n=$(grep -E '^ \* TESTS: ' "$log" | tail -1 | awk '{print $3}')
+  e=$(grep -E '^ \* ERRORS: ' "$log" | tail -1 | awk '{print $3}')
+  f=$(grep -E '^ \* FAILURES: ' "$log" | tail -1 | awk '{print $3}')
+  n=${n:-0}; e=${e:-0}; f=${f:-0}
+  grep -E '^(SUMMARY| \* (TESTS|ERRORS|FAILURES))' "$log" | sed 's/^/   /'
+  bad=$((e + f))
+  if [ "$rc" -ne 0 ] || [ "$bad" -gt 0 ] || [ "$n" -eq 0 ]; then
+    status=1
+    [ "$bad" -gt 0 ] || bad=1
+    echo "   rostest $name FAILED (exit $rc); last lines of $log:"
+    tail -40 "$log" | sed 's/^/   | /'
+  fi
+  passed=$((passed + n - (e + f > n ? n : e + f)))
+  failed=$((failed + bad))
+done
+echo "rostest: $passed passed, $failed failed"
+exit $status
