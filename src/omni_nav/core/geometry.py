@@ -62,3 +62,15 @@ class Pose2D(tuple):
     def distance_to(self, other):
         """Euclidean distance between the positions [m]."""
         return math.hypot(other[0] - self[0], other[1] - self[1])
+
+
+def integrate_twist(pose, twist_body, dt):
+    """Pose after holding a body twist for ``dt`` (exact: an arc, not a chord)."""
+    x, y, th = pose
+    vx, vy, wz = twist_body
+    if abs(wz) < 1e-9:
+        c, s = math.cos(th), math.sin(th)
+        return Pose2D(x + (c * vx - s * vy) * dt, y + (s * vx + c * vy) * dt, th)
+    sx = (math.sin(th + wz * dt) - math.sin(th)) / wz
+    cx = (math.cos(th + wz * dt) - math.cos(th)) / wz
+    return Pose2D(x + vx * sx + vy * cx, y - vx * cx + vy * sx, wrap_angle(th + wz * dt))

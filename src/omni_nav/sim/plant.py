@@ -10,7 +10,7 @@ import math
 
 import numpy as np
 
-from omni_nav.core.geometry import Pose2D, body_to_world, wrap_angle
+from omni_nav.core.geometry import Pose2D, body_to_world, integrate_twist, wrap_angle
 
 
 def lag_step(v0, u, k, tau, dt):
@@ -74,16 +74,5 @@ class KinematicPlant(BlackBoxPlant):
         """Advance ``dt`` seconds with the wheel speeds [rad/s] held."""
         twist_body = self.kinematics.body_twist(wheel_rad_s)
         self.velocity_world = body_to_world(twist_body, self.pose.theta)
-        # Exact integration of a constant body twist (arc, not a chord).
-        vx, vy, wz = twist_body
-        th = self.pose.theta
-        if abs(wz) < 1e-9:
-            dx, dy = body_to_world((vx * dt, vy * dt, 0.0), th)[:2]
-        else:
-            dth = wz * dt
-            sx = (math.sin(th + dth) - math.sin(th)) / wz
-            cx = (math.cos(th + dth) - math.cos(th)) / wz
-            dx = vx * sx + vy * cx
-            dy = -vx * cx + vy * sx
-        self.pose = Pose2D(self.pose.x + dx, self.pose.y + dy, wrap_angle(th + wz * dt))
+        self.pose = integrate_twist(self.pose, twist_body, dt)
         return self.pose

@@ -1,0 +1,98 @@
+"""Drive logic between cmd_vel and four VESCs (no ROS): commands, limits, odometry.
+
+cmd_vel (base_link twist) -> inverse kinematics (eq. 4.8) -> wheel rad/s,
+scaled together so no wheel exceeds ``max_wheel_rad_s`` -> ERPM (pole pairs,
+gear ratio, per-wheel sign).  Speeds under the VESC speed-mode minimum
+(``min_erpm``, 900 ERPM ~ 2.7 rad/s at the wheel) cannot be tracked: the
+firmware brakes, and so does the command sent here (SET_RPM 0) while a
+counter tells how often it happened.  Commands stream at a fixed rate; no
+cmd_vel for ``cmd_timeout_s`` or a latched e-stop commands zero.
+"""
+import math
+from dataclasses import dataclass
+
+import numpy as np
+
+from omni_nav.core.geometry import Pose2D, integrate_twist
+from omni_nav.core.kinematics import Kinematics, limit_wheel_speeds, rad_s_to_erpm
+from omni_nav.vesc import codec
+
+
+@dataclass(frozen=True)
+class Endpoint:
+    """Where one wheel's VESC is: a transport and, if behind CAN, its controller id."""
+
+    transport: object
+    can_id: int = None
+
+    def wrap(self, payload):
+        return payload if self.can_id is None else codec.forward_can(self.can_id, payload)
+
+
+class WheelCommander:
+    """Turns twists into per-wheel ERPM commands and sends them."""
+
+    def __init__(self, robot, endpoints, cmd_timeout_s=0.2):
+        self.robot = robot
+        self.kinematics = Kinematics(robot)
+        self.endpoints = list(endpoints)
+        if len(self.endpoints) != len(robot.wheels):
+            raise ValueError('need one endpoint per wheel (%d), got %d'
+                             % (len(robot.wheels), len(self.endpoints)))
+        self.cmd_timeout_s = cmd_timeout_s
+        self.sign = np.asarray(robot.motor.wheel_sign, dtype=float)
+        self.twist = np.zeros(3)
+        self.twist_time = -math.inf
+        self.estop = False
+        self.below_min_count = 0
+        self.scaled_count = 0
+        self.last_erpm = np.zeros(len(self.endpoints))
+
+    def set_twist(self, twist, now):
+        """A new cmd_vel; non-finite values are refused (ValueError)."""
+        twist = np.asarray(twist, dtype=float)
+        if twist.shape != (3,) or not np.all(np.isfinite(twist)):
+            raise ValueError('cmd_vel must be three finite numbers, got %r' % (twist,))
+        self.twist, self.twist_time = twist, now
+
+    def set_estop(self, engaged):
+        self.estop = bool(engaged)
+
+    def erpm_for(self, twist):
+        """ERPM per wheel for a body twist, after the wheel-speed limit and the minimum."""
+        wheels = self.kinematics.wheel_speeds(twist)
+        wheels, scale = limit_wheel_speeds(wheels, self.robot.max_wheel_rad_s)
+        self.scaled_count += scale < 1.0
+        erpm = rad_s_to_erpm(wheels, self.robot.motor) * self.sign
+        low = (np.abs(erpm) < self.robot.motor.min_erpm) & (erpm != 0)
+        if low.any():
+            self.below_min_count += 1
+            erpm = np.where(low, 0.0, erpm)
+        return erpm
+
+    def active_twist(self, now):
+        if self.estop or now - self.twist_time > self.cmd_timeout_s:
+            return np.zeros(3)
+        return self.twist
+
+    def tick(self, now):
+        """Send one command to every wheel; returns the ERPM sent."""
+        erpm = self.erpm_for(self.active_twist(now))
+        for endpoint, value in zip(self.endpoints, erpm):
+            endpoint.transport.send(endpoint.wrap(codec.set_rpm(int(round(value)))))
+        self.last_erpm = erpm
+        return erpm
+
+
+class WheelOdometry:
+    """Pose from measured wheel speeds through the forward kinematics (exact arcs)."""
+
+    def __init__(self, robot, pose=(0.0, 0.0, 0.0)):
+        self.kinematics = Kinematics(robot)
+        self.pose = Pose2D(*pose)
+        self.twist_body = np.zeros(3)
+
+    def update(self, wheel_rad_s, dt):
+        self.twist_body = self.kinematics.body_twist(wheel_rad_s)
+        self.pose = integrate_twist(self.pose, self.twist_body, dt)
+        return self.pose
