@@ -22,6 +22,7 @@ catkin_install_python(PROGRAMS
   scripts/simulator
   scripts/spatial_horizon
   scripts/step_experiment
+  scripts/vesc_driver
   scripts/vfh
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )

@@ -6,10 +6,8 @@
   <node pkg="omni_nav" type="pid_controller" name="pid_controller" output="screen">
     <param name="robot" value="$(arg robot)"/>
     <remap from="pose" to="$(arg pose_topic)"/>
-    <group if="$(eval kp != '')">
-      <param name="kp_x" value="$(arg kp)"/>
-      <param name="kp_y" value="$(arg kp)"/>
-      <param name="kp_theta" value="$(arg kp)"/>
-    </group>
+    <param if="$(eval kp != '')" name="kp_x" value="$(arg kp)"/>
+    <param if="$(eval kp != '')" name="kp_y" value="$(arg kp)"/>
+    <param if="$(eval kp != '')" name="kp_theta" value="$(arg kp)"/>
   </node>
 </launch>

@@ -14,6 +14,8 @@
   <arg name="latency" default="0.0" doc="delay of pose and scan [s]"/>
   <arg name="rviz" default="false" doc="open RViz with rviz/omni_nav.rviz"/>
   <arg name="kp" default="" doc="override Kp on x, y and theta; empty = the robot YAML's"/>
+  <arg name="hardware" default="none" doc="none | emulated: the real vesc_driver against emulated VESCs on ptys"/>
+  <arg name="vesc_dir" default="/tmp/omni_nav_vesc" doc="emulated: folder of the pty links"/>
   <arg name="navigation" default="true" doc="start the navigation layer (planner, horizon, costmap, VFH)"/>
   <arg name="vfh" default="improved" doc="improved | thesis | off"/>
   <arg name="lookahead" default="1.0" doc="spatial horizon look-ahead [m]"/>
@@ -30,6 +32,14 @@
     <param name="pose_drop_prob" value="$(arg pose_drop_prob)"/>
     <param name="scan_drop_prob" value="$(arg scan_drop_prob)"/>
     <param name="latency" value="$(arg latency)"/>
+    <param name="hardware" value="$(arg hardware)"/>
+    <param name="vesc_dir" value="$(arg vesc_dir)"/>
+  </node>
+
+  <node if="$(eval hardware == 'emulated')" pkg="omni_nav" type="vesc_driver" name="vesc_driver" output="screen">
+    <param name="robot" value="$(arg robot)"/>
+    <rosparam param="ports" subst_value="true">[$(arg vesc_dir)/vesc0, $(arg vesc_dir)/vesc0, $(arg vesc_dir)/vesc0, $(arg vesc_dir)/vesc0]</rosparam>
+    <rosparam param="can_ids">[-1, 1, 2, 3]</rosparam>
   </node>
 
   <node pkg="omni_nav" type="map_server" name="map_server" args="$(arg world_file)" output="screen"

@@ -19,6 +19,8 @@ black_box:
 motor:
   poles: 14
   gear_ratio: 5.0
+  kv: 190.0                # TORQUE BOARD 6355-190KV (Table 3.2) [rpm/V]
+  nominal_voltage: 44.4    # [V], used until the VESCs report v_in
   min_erpm: 900.0          # VESC speed-mode minimum (MCCONF_S_PID_MIN_RPM)
   wheel_sign: [1, 1, 1, 1] # +1 if positive ERPM turns the wheel positively
 max_wheel_rad_s: 20.0      # all four wheels are scaled together above this

@@ -144,6 +144,7 @@ def test_commander_streams_limits_and_stops(bus):
     robot = load_robot('omni')
     endpoints = [Endpoint(transport)] + [Endpoint(transport, cid) for cid in (1, 2, 3)]
     cmd = WheelCommander(robot, endpoints, cmd_timeout_s=0.2)
+    cmd.v_in = local.v_in
     models = [local] + [local.peers[c] for c in (1, 2, 3)]
     cmd.set_twist((0.5, 0.0, 0.0), now=0.0)
     sent = cmd.tick(now=0.01)
@@ -165,10 +166,21 @@ def test_commander_streams_limits_and_stops(bus):
     # Too fast: all wheels scaled by one factor, the direction kept.
     fast = cmd.erpm_for((5.0, 5.0, 0.0))
     assert np.max(np.abs(fast)) == pytest.approx(robot.max_wheel_rad_s * robot.motor.erpm_per_rad_s)
-    # Below the VESC minimum: braked, and counted.
+    # Below the VESC minimum: open-loop duty (default) or braked, and counted.
     before = cmd.below_min_count
-    assert np.all(cmd.erpm_for((0.01, 0.0, 0.0)) == 0.0)
-    assert cmd.below_min_count == before + 1
+    slow = cmd.erpm_for((0.02, 0.0, 0.0))
+    assert np.all(np.abs(slow) < robot.motor.min_erpm)
+    payloads = cmd.commands_for(slow)
+    assert all(p[0] == codec.COMM_SET_DUTY for p in payloads) and cmd.below_min_count == before + 1
+    cmd.set_twist((0.02, 0.0, 0.0), now=1.5)
+    cmd.tick(now=1.51)
+    assert wait_for(lambda: all(m.mode == 'rpm' for m in models))
+    clock.t += 1.0
+    for m, want in zip(models, slow):
+        m.advance()
+        assert m.erpm == pytest.approx(want, rel=0.02)     # duty x KV x v_in x pole pairs
+    braking = WheelCommander(robot, endpoints, low_speed_mode='brake')
+    assert all(p == codec.set_rpm(0) for p in braking.commands_for(slow))
     with pytest.raises(ValueError):
         cmd.set_twist((math.nan, 0.0, 0.0), now=2.0)
 

@@ -42,11 +42,17 @@ class Motor:
     gear_ratio: float
     min_erpm: float
     wheel_sign: Tuple[int, ...]
+    kv: float = 190.0                 # [rpm/V]
+    nominal_voltage: float = 44.4     # [V]
 
     @property
     def erpm_per_rad_s(self):
         """ERPM for 1 rad/s at the wheel: 60/(2 pi) * gear * pole pairs."""
         return 60.0 / (2.0 * math.pi) * self.gear_ratio * self.poles / 2.0
+
+    def erpm_at_full_duty(self, v_in=None):
+        """No-load ERPM at duty 1: KV x input voltage x pole pairs."""
+        return self.kv * (v_in or self.nominal_voltage) * self.poles / 2.0
 
 
 @dataclass(frozen=True)
@@ -113,7 +119,8 @@ def robot_from_dict(data, model_set=None):
         model = tuple(AxisModel(float(k), float(t)) for k, t in zip(ks, taus))
         m = data['motor']
         motor = Motor(int(m['poles']), float(m['gear_ratio']), float(m['min_erpm']),
-                      tuple(int(s) for s in m['wheel_sign']))
+                      tuple(int(s) for s in m['wheel_sign']), float(m.get('kv', 190.0)),
+                      float(m.get('nominal_voltage', 44.4)))
         laser = data.get('laser', {})
         ctrl = data['controller']
         robot = Robot(

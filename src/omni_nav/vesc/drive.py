@@ -4,8 +4,10 @@ cmd_vel (base_link twist) -> inverse kinematics (eq. 4.8) -> wheel rad/s,
 scaled together so no wheel exceeds ``max_wheel_rad_s`` -> ERPM (pole pairs,
 gear ratio, per-wheel sign).  Speeds under the VESC speed-mode minimum
 (``min_erpm``, 900 ERPM ~ 2.7 rad/s at the wheel) cannot be tracked: the
-firmware brakes, and so does the command sent here (SET_RPM 0) while a
-counter tells how often it happened.  Commands stream at a fixed rate; no
+firmware brakes.  ``low_speed_mode`` ``duty`` (default) drives such wheels
+open-loop with SET_DUTY = ERPM / (KV x v_in x pole pairs), so a position
+controller can still creep onto its goal; ``brake`` sends SET_RPM 0 as the
+firmware would do anyway.  A counter tells how often it happened.  Commands stream at a fixed rate; no
 cmd_vel for ``cmd_timeout_s`` or a latched e-stop commands zero.
 """
 import math
@@ -32,14 +34,18 @@ class Endpoint:
 class WheelCommander:
     """Turns twists into per-wheel ERPM commands and sends them."""
 
-    def __init__(self, robot, endpoints, cmd_timeout_s=0.2):
+    def __init__(self, robot, endpoints, cmd_timeout_s=0.2, low_speed_mode='duty'):
         self.robot = robot
         self.kinematics = Kinematics(robot)
         self.endpoints = list(endpoints)
         if len(self.endpoints) != len(robot.wheels):
             raise ValueError('need one endpoint per wheel (%d), got %d'
                              % (len(robot.wheels), len(self.endpoints)))
+        if low_speed_mode not in ('duty', 'brake'):
+            raise ValueError('low_speed_mode must be duty or brake, got %r' % low_speed_mode)
         self.cmd_timeout_s = cmd_timeout_s
+        self.low_speed_mode = low_speed_mode
+        self.v_in = None                   # measured battery voltage, from telemetry
         self.sign = np.asarray(robot.motor.wheel_sign, dtype=float)
         self.twist = np.zeros(3)
         self.twist_time = -math.inf
@@ -59,16 +65,26 @@ class WheelCommander:
         self.estop = bool(engaged)
 
     def erpm_for(self, twist):
-        """ERPM per wheel for a body twist, after the wheel-speed limit and the minimum."""
+        """ERPM per wheel for a body twist, after the wheel-speed limit."""
         wheels = self.kinematics.wheel_speeds(twist)
         wheels, scale = limit_wheel_speeds(wheels, self.robot.max_wheel_rad_s)
         self.scaled_count += scale < 1.0
-        erpm = rad_s_to_erpm(wheels, self.robot.motor) * self.sign
+        return rad_s_to_erpm(wheels, self.robot.motor) * self.sign
+
+    def commands_for(self, erpm):
+        """One payload per wheel: SET_RPM, or below the minimum SET_DUTY / SET_RPM 0."""
         low = (np.abs(erpm) < self.robot.motor.min_erpm) & (erpm != 0)
-        if low.any():
-            self.below_min_count += 1
-            erpm = np.where(low, 0.0, erpm)
-        return erpm
+        self.below_min_count += bool(low.any())
+        full = self.robot.motor.erpm_at_full_duty(self.v_in)
+        out = []
+        for value, is_low in zip(erpm, low):
+            if not is_low:
+                out.append(codec.set_rpm(int(round(value))))
+            elif self.low_speed_mode == 'duty':
+                out.append(codec.set_duty(value / full))
+            else:
+                out.append(codec.set_rpm(0))
+        return out
 
     def active_twist(self, now):
         if self.estop or now - self.twist_time > self.cmd_timeout_s:
@@ -78,8 +94,8 @@ class WheelCommander:
     def tick(self, now):
         """Send one command to every wheel; returns the ERPM sent."""
         erpm = self.erpm_for(self.active_twist(now))
-        for endpoint, value in zip(self.endpoints, erpm):
-            endpoint.transport.send(endpoint.wrap(codec.set_rpm(int(round(value)))))
+        for endpoint, payload in zip(self.endpoints, self.commands_for(erpm)):
+            endpoint.transport.send(endpoint.wrap(payload))
         self.last_erpm = erpm
         return erpm
 

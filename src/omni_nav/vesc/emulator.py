@@ -3,9 +3,10 @@
 Behaviour copied from the facts in ``shared/reference/vesc_protocol.md``:
 replies to FW_VERSION, GET_VALUES and GET_VALUES_SELECTIVE; SET_RPM
 follows a first-order motor response; |target| below ``min_erpm`` (900 by
-default) brakes; no command for ``timeout_s`` (1 s) releases the motor,
-which coasts; the tachometer counts 6 per electrical revolution
-(3 x poles per mechanical one); FORWARD_CAN runs the inner payload on the
+default) brakes; SET_DUTY drives towards duty x KV x v_in x pole pairs;
+no command for ``timeout_s`` (1 s) releases the motor, which coasts; the
+tachometer counts 6 per electrical revolution (3 x poles per mechanical
+one); FORWARD_CAN runs the inner payload on the
 peer with that controller id, whose reply comes back unchanged.
 Time is read from an injected clock, so tests drive it.
 """
@@ -24,12 +25,14 @@ class VescModel:
     """State of one emulated controller (no I/O)."""
 
     def __init__(self, controller_id=0, clock=time.monotonic, tau_s=0.05, coast_tau_s=0.8,
-                 brake_tau_s=0.05, min_erpm=900.0, timeout_s=1.0, v_in=24.0, fw=(5, 2)):
+                 brake_tau_s=0.05, min_erpm=900.0, timeout_s=1.0, v_in=24.0, fw=(5, 2),
+                 kv=190.0, pole_pairs=7):
         self.controller_id = controller_id
         self.clock = clock
         self.tau_s, self.coast_tau_s, self.brake_tau_s = tau_s, coast_tau_s, brake_tau_s
         self.min_erpm, self.timeout_s = min_erpm, timeout_s
         self.v_in, self.fw = v_in, fw
+        self.erpm_full_duty = kv * v_in * pole_pairs
         self.erpm = 0.0
         self.target = 0.0
         self.mode = 'release'          # rpm | brake | release
@@ -83,7 +86,11 @@ class VescModel:
             erpm = struct.unpack_from('>i', payload, 1)[0]
             self.target = float(erpm)
             self.mode = 'rpm' if abs(erpm) >= self.min_erpm else 'brake'
-        elif cmd in (codec.COMM_SET_CURRENT, codec.COMM_SET_DUTY) and len(payload) >= 5:
+        elif cmd == codec.COMM_SET_DUTY and len(payload) >= 5:
+            self._command()
+            self.target = struct.unpack_from('>i', payload, 1)[0] / 100000.0 * self.erpm_full_duty
+            self.mode = 'rpm'
+        elif cmd == codec.COMM_SET_CURRENT and len(payload) >= 5:
             self._command()
             if struct.unpack_from('>i', payload, 1)[0] == 0:
                 self.mode = 'release'

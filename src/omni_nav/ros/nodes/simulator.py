@@ -24,6 +24,13 @@ checked against the world; collisions are published and logged.  With
 | ~latency | 0.0 | delay of pose and scan [s] |
 | ~cmd_timeout | 0.5 | no cmd_vel for this long [s] -> the plant is commanded zero |
 | ~frame_id, ~base_frame, ~laser_frame | map, base_link, laser | frames |
+| ~hardware | none | none: cmd_vel drives the black-box plant; emulated: four emulated VESCs on ptys |
+| ~vesc_dir | /tmp/omni_nav_vesc | emulated: where the pty links vesc0 ... vesc3 appear |
+| ~vesc_layout | can | emulated: can (vesc0 + CAN ids 1-3 behind it) or ports (one pty per wheel) |
+
+With ``~hardware: emulated`` the real vesc_driver node talks to the
+emulated controllers and the robot moves from their wheel speeds through
+the forward kinematics (hardware in the loop); cmd_vel is not read here.
 
 Topics: subscribes ``cmd_vel`` (Twist), ``initialpose``
 (PoseWithCovarianceStamped, teleports the robot); publishes ``pose``
@@ -31,6 +38,7 @@ Topics: subscribes ``cmd_vel`` (Twist), ``initialpose``
 ``~collision`` (std_msgs/Bool, latched), ``~world_map`` (OccupancyGrid of
 everything the lidar can see, latched), tf, and ``/clock`` in sim time.
 """
+import os
 import threading
 import time
 
@@ -43,13 +51,52 @@ from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import Bool
 
+from omni_nav.core.kinematics import Kinematics, erpm_to_rad_s
 from omni_nav.core.robot import load_robot
 from omni_nav.ros import conversions as conv
 from omni_nav.ros.params import ParamError, get_float, get_floats, run_node
 from omni_nav.sim.faults import DelayLine, Faults
 from omni_nav.sim.lidar import LidarSpec
+from omni_nav.sim.plant import KinematicPlant
 from omni_nav.sim.simulation import Simulation
 from omni_nav.sim.world import load_world
+from omni_nav.vesc.emulator import PtyVesc, VescModel
+
+
+class EmulatedBus:
+    """Four emulated VESCs on ptys; the wheel speeds they turn at."""
+
+    def __init__(self, robot, folder, layout, clock):
+        if layout not in ('can', 'ports'):
+            raise ParamError('~vesc_layout must be can or ports, got %r' % layout)
+        os.makedirs(folder, exist_ok=True)
+        self.motor = robot.motor
+        self.models = [VescModel(controller_id=i, clock=clock, min_erpm=robot.motor.min_erpm,
+                                 kv=robot.motor.kv, pole_pairs=robot.motor.poles // 2)
+                       for i in range(len(robot.wheels))]
+        if layout == 'can':
+            for model in self.models[1:]:
+                self.models[0].peers[model.controller_id] = model
+            self.ptys = [PtyVesc(self.models[0], os.path.join(folder, 'vesc0'))]
+        else:
+            self.ptys = [PtyVesc(m, os.path.join(folder, 'vesc%d' % i)) for i, m in enumerate(self.models)]
+        self.lock = self.ptys[0].lock if layout == 'can' else None
+        rospy.loginfo('simulator: emulated VESCs at %s (%s layout)', ', '.join(p.path for p in self.ptys),
+                      layout)
+
+    def wheel_speeds(self):
+        """Wheel rad/s from the emulated motors (ERPM / ERPM per rad/s, with the wheel signs)."""
+        erpm = []
+        for i, model in enumerate(self.models):
+            lock = self.ptys[0 if self.lock is not None else i].lock
+            with lock:
+                model.advance()
+                erpm.append(model.erpm)
+        return erpm_to_rad_s(np.array(erpm), self.motor) * np.asarray(self.motor.wheel_sign, dtype=float)
+
+    def close(self):
+        for pty in self.ptys:
+            pty.close()
 
 
 def faults_from_params():
@@ -88,8 +135,17 @@ class SimulatorNode:
         self.sim_time = bool(rospy.get_param('/use_sim_time', False))
         faults = faults_from_params()
         self.lidar_spec = LidarSpec(rate_hz=1.0 / self.scan_period)
+        self.hardware = rospy.get_param('~hardware', 'none')
+        if self.hardware not in ('none', 'emulated'):
+            raise ParamError('~hardware must be none or emulated, got %r' % self.hardware)
+        self.sim_now = 0.0
+        plant = None
+        if self.hardware == 'emulated':
+            self.bus = EmulatedBus(robot, rospy.get_param('~vesc_dir', '/tmp/omni_nav_vesc'),
+                                   rospy.get_param('~vesc_layout', 'can'), clock=lambda: self.sim_now)
+            plant = KinematicPlant(Kinematics(robot), start)
         self.sim = Simulation(robot, start, world, self.lidar_spec, faults,
-                              seed=int(rospy.get_param('~seed', 0)))
+                              seed=int(rospy.get_param('~seed', 0)), plant=plant)
         self.delay = DelayLine(faults.latency_s)
         self.lock = threading.Lock()
         self.cmd = np.zeros(3)
@@ -109,7 +165,10 @@ class SimulatorNode:
         if world is not None:
             rospy.Publisher('~world_map', OccupancyGrid, queue_size=1, latch=True).publish(
                 conv.occupancy_grid_msg(world.truth, self.frame_id, rospy.Time(0)))
-        rospy.Subscriber('cmd_vel', Twist, self.on_cmd_vel, queue_size=10)
+        if self.hardware == 'none':
+            rospy.Subscriber('cmd_vel', Twist, self.on_cmd_vel, queue_size=10)
+        else:
+            rospy.on_shutdown(self.bus.close)
         rospy.Subscriber('initialpose', PoseWithCovarianceStamped, self.on_initial_pose, queue_size=1)
         rospy.loginfo('simulator: %s robot (%s model) in %s at %s, %s', robot.name, robot.model_name,
                       world.name if world else 'free space', start,
@@ -149,13 +208,17 @@ class SimulatorNode:
         next_scan = 0.0
         while not rospy.is_shutdown():
             with self.lock:
-                if self.cmd_elapsed > self.cmd_timeout:
-                    self.cmd[:] = 0.0
-                self.sim.advance(self.cmd, self.step_s)
+                if self.hardware == 'emulated':
+                    self.sim.plant.step_wheels(self.bus.wheel_speeds(), self.step_s)
+                else:
+                    if self.cmd_elapsed > self.cmd_timeout:
+                        self.cmd[:] = 0.0
+                    self.sim.advance(self.cmd, self.step_s)
                 self.cmd_elapsed += self.step_s
             step += 1
             sim_s = step * self.step_s
             now = t0 + sim_s
+            self.sim_now = now
             if self.sim_time:
                 self.clock_pub.publish(Clock(clock=rospy.Time.from_sec(now)))
             if step % self.substeps == 0:

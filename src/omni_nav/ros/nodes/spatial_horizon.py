@@ -134,6 +134,7 @@ class SpatialHorizonNode:
         request.start.header.frame_id = self.frames.fixed_frame
         request.start.pose = conv.pose_stamped(self.pose, self.frames.fixed_frame, rospy.Time.now()).pose
         try:
+            self.make_plan.wait_for_service(timeout=5.0)
             response = self.make_plan.call(request)
         except (rospy.ServiceException, rospy.ROSException) as err:
             return None, 'make_plan call failed: %s' % err
