@@ -18,6 +18,7 @@ catkin_install_python(PROGRAMS
   scripts/global_planner
   scripts/local_costmap
   scripts/map_server
+  scripts/mocap_tf
   scripts/pid_controller
   scripts/simulator
   scripts/spatial_horizon

@@ -1,0 +1,56 @@
+<!-- omni_nav on the real robot: VESC driver, PID controller, navigation.
+     roslaunch omni_nav robot.launch robot:=mecanum map_file:=/path/to/lab.yaml
+     Pair it with vrpn_client_ros (OptiTrack) for pose_topic and ydlidar_ros_driver for scan_topic. -->
+<launch>
+  <arg name="robot" default="omni" doc="omni | mecanum"/>
+  <arg name="map_file" default="$(find omni_nav)/maps/arena.yaml" doc="map_server YAML of the lab"/>
+  <arg name="pose_topic" default="/vrpn_client_node/$(arg robot)/pose" doc="mocap PoseStamped (OptiTrack)"/>
+  <arg name="scan_topic" default="/scan" doc="LaserScan of the lidar"/>
+  <arg name="laser_x" default="0.0"/>
+  <arg name="laser_y" default="0.0"/>
+  <arg name="laser_z" default="0.2"/>
+  <arg name="laser_yaw" default="0.0" doc="lidar mount in base_link [m, rad]"/>
+  <!-- One VESC on USB with the other three on CAN (ids 1-3), or four USB ports (can_ids -1). -->
+  <arg name="port_1" default="/dev/vesc_wheel1"/>
+  <arg name="port_2" default="$(arg port_1)"/>
+  <arg name="port_3" default="$(arg port_1)"/>
+  <arg name="port_4" default="$(arg port_1)"/>
+  <arg name="can_ids" default="[-1, 1, 2, 3]" doc="CAN id of each wheel behind its port, -1 = USB"/>
+  <arg name="navigation" default="true"/>
+  <arg name="vfh" default="improved" doc="improved | thesis | off"/>
+  <arg name="planner" default="embedded" doc="embedded | move_base"/>
+  <arg name="wheel_odom_tf" default="false" doc="broadcast odom -> base_link (only without mocap tf)"/>
+  <arg name="rviz" default="false" doc="open RViz here (usually on a workstation instead)"/>
+
+  <param name="/use_sim_time" value="false"/>
+
+  <node pkg="omni_nav" type="vesc_driver" name="vesc_driver" output="screen" respawn="true">
+    <param name="robot" value="$(arg robot)"/>
+    <rosparam param="ports" subst_value="true">[$(arg port_1), $(arg port_2), $(arg port_3), $(arg port_4)]</rosparam>
+    <rosparam param="can_ids" subst_value="true">$(arg can_ids)</rosparam>
+    <param name="publish_tf" value="$(arg wheel_odom_tf)"/>
+  </node>
+
+  <node pkg="omni_nav" type="mocap_tf" name="mocap_tf">
+    <remap from="pose" to="$(arg pose_topic)"/>
+  </node>
+  <node pkg="tf2_ros" type="static_transform_publisher" name="laser_tf"
+        args="$(arg laser_x) $(arg laser_y) $(arg laser_z) $(arg laser_yaw) 0 0 base_link laser"/>
+
+  <node pkg="omni_nav" type="map_server" name="map_server" args="$(arg map_file)" required="true"/>
+
+  <include file="$(find omni_nav)/launch/controller.launch">
+    <arg name="robot" value="$(arg robot)"/>
+    <arg name="pose_topic" value="$(arg pose_topic)"/>
+  </include>
+
+  <include if="$(arg navigation)" file="$(find omni_nav)/launch/navigation.launch">
+    <arg name="robot" value="$(arg robot)"/>
+    <arg name="vfh" value="$(arg vfh)"/>
+    <arg name="planner" value="$(arg planner)"/>
+    <arg name="pose_topic" value="$(arg pose_topic)"/>
+    <arg name="scan_topic" value="$(arg scan_topic)"/>
+  </include>
+
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find omni_nav)/rviz/omni_nav.rviz"/>
+</launch>
