@@ -15,14 +15,18 @@ catkin_package(
 )
 
 catkin_install_python(PROGRAMS
+  scripts/estimate_model
   scripts/global_planner
+  scripts/identification_run
   scripts/local_costmap
   scripts/map_server
   scripts/mocap_tf
   scripts/pid_controller
   scripts/simulator
   scripts/spatial_horizon
+  scripts/step_report
   scripts/step_experiment
+  scripts/tune_pid
   scripts/vesc_driver
   scripts/vfh
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}

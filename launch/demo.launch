@@ -20,5 +20,5 @@
   </node>
 
   <node if="$(arg record)" pkg="rosbag" type="record" name="recorder"
-        args="-O $(arg results_dir)/$(arg experiment).bag /pose /cmd_vel /setpoint /pid_controller/status /tf"/>
+        args="-O $(arg results_dir)/$(arg experiment).bag /pose /cmd_vel /setpoint /pid_controller/status /pid_controller/target /simulator/ground_truth /tf"/>
 </launch>

@@ -14,8 +14,9 @@ No pose for ``~pose_timeout`` (50 ms) -> zero velocity until poses return.
 
 Topics: subscribes ``setpoint`` (PoseStamped), ``waypoints`` (nav_msgs/Path),
 ``pose`` (PoseStamped) and ``odom`` (Odometry), whichever publishes;
-publishes ``cmd_vel`` (Twist, base_link) and ``~status`` (std_msgs/String,
-latched: idle, moving, reached, stale_pose).
+publishes ``cmd_vel`` (Twist, base_link), ``~status`` (std_msgs/String,
+latched: idle, moving, reached, stale_pose) and ``~target`` (PoseStamped,
+latched: the waypoint being approached, whenever it changes).
 """
 import threading
 
@@ -77,6 +78,8 @@ class PidControllerNode:
         self.controller = PositionController(ControllerParams(kp=robot.kp, ki=robot.ki, kd=robot.kd))
         self.cmd_pub = rospy.Publisher('cmd_vel', conv.Twist, queue_size=10)
         self.status_pub = rospy.Publisher('~status', String, queue_size=1, latch=True)
+        self.target_pub = rospy.Publisher('~target', PoseStamped, queue_size=10, latch=True)
+        self.target = None
         self.reconfigure = Server(PositionControllerConfig, self.on_reconfigure)
         rospy.Subscriber('pose', PoseStamped, self.on_pose, queue_size=1)
         rospy.Subscriber('odom', Odometry, self.on_pose, queue_size=1)
@@ -151,6 +154,10 @@ class PidControllerNode:
         out = self.controller.update(pose, dt)
         self.cmd_pub.publish(conv.twist_msg(out.cmd_body))
         self.publish_status(out.status)
+        target = self.controller.active_waypoint
+        if target is not None and target != self.target:
+            self.target = target
+            self.target_pub.publish(conv.pose_stamped(target, self.frame_id, rospy.Time.now()))
 
 
 def main():

@@ -1,0 +1,92 @@
+"""identification_run node: the thesis's step tests per axis, for estimate_model.
+
+Drives the robot (simulated, or real with the safety limit) through steps
+of constant world-frame velocity on one axis at a time, at the velocities
+of Tables 4.3-4.4 (0.6, 0.8, 1.0, 1.2 m/s on x and y; 2.0, 2.5, 3.14,
+3.5 rad/s on theta), alternating the direction so the robot stays in
+place, with a rest between steps.  Record it with rosbag (identify.launch
+does) and run ``estimate_model`` on the bag.
+
+| parameter | default | meaning |
+|---|---|---|
+| ~linear_speeds | [0.6, 0.8, 1.0, 1.2] | [m/s] |
+| ~angular_speeds | [2.0, 2.5, 3.14, 3.5] | [rad/s] |
+| ~max_travel | 1.2 | safety limit: longest distance of one linear step [m] |
+| ~step_time | 2.0 | longest step [s] |
+| ~rest_time | 1.5 | zero command between steps [s] |
+| ~axes | [x, y, theta] | axes to test |
+
+Topics: subscribes ``pose`` (to turn the world-frame step into base_link
+commands); publishes ``cmd_vel`` and ``~done`` (std_msgs/Bool, latched, at the end).  It stops (zero command) and exits
+non-zero when the pose goes stale for 0.2 s.
+"""
+import rospy
+from geometry_msgs.msg import PoseStamped, Twist
+from std_msgs.msg import Bool
+
+from omni_nav.core.geometry import world_to_body
+from omni_nav.ros import conversions as conv
+from omni_nav.ros.params import get_float
+from omni_nav.ros.waiting import wait_until
+
+
+class IdentificationRun:
+    """Publishes the step sequence."""
+
+    def __init__(self):
+        self.linear = [float(v) for v in rospy.get_param('~linear_speeds', [0.6, 0.8, 1.0, 1.2])]
+        self.angular = [float(v) for v in rospy.get_param('~angular_speeds', [2.0, 2.5, 3.14, 3.5])]
+        self.max_travel = get_float('max_travel', 1.2, minimum=0.05)
+        self.step_time = get_float('step_time', 2.0, minimum=0.2)
+        self.rest_time = get_float('rest_time', 1.5, minimum=0.2)
+        self.axes = list(rospy.get_param('~axes', ['x', 'y', 'theta']))
+        self.pose = self.pose_time = None
+        self.pub = rospy.Publisher('cmd_vel', Twist, queue_size=10)
+        self.done_pub = rospy.Publisher('~done', Bool, queue_size=1, latch=True)
+        rospy.Subscriber('pose', PoseStamped, self.on_pose, queue_size=10)
+
+    def on_pose(self, msg):
+        _, pose = conv.pose2d_from_msg(msg)
+        if pose.is_finite():
+            self.pose, self.pose_time = pose, rospy.get_time()
+
+    def hold(self, world_twist, duration):
+        rate = rospy.Rate(50.0)
+        end = rospy.get_time() + duration
+        while not rospy.is_shutdown() and rospy.get_time() < end:
+            if self.pose is None or rospy.get_time() - self.pose_time > 0.2:
+                self.pub.publish(Twist())
+                raise RuntimeError('pose stale for 0.2 s: stopped')
+            self.pub.publish(conv.twist_msg(world_to_body(world_twist, self.pose.theta)))
+            rate.sleep()
+
+    def run(self):
+        if not wait_until(lambda: self.pose is not None, 20.0):
+            raise RuntimeError('no pose on %s' % rospy.resolve_name('pose'))
+        self.hold((0.0, 0.0, 0.0), self.rest_time)
+        sign = 1.0
+        for axis in self.axes:
+            speeds = self.angular if axis == 'theta' else self.linear
+            for speed in speeds:
+                duration = self.step_time if axis == 'theta' else \
+                    min(self.step_time, self.max_travel / speed)
+                twist = [0.0, 0.0, 0.0]
+                twist[('x', 'y', 'theta').index(axis)] = sign * speed
+                rospy.loginfo('identification_run: %s step at %+.2f for %.2f s', axis, sign * speed, duration)
+                self.hold(tuple(twist), duration)
+                self.hold((0.0, 0.0, 0.0), self.rest_time)
+                sign = -sign
+        self.pub.publish(Twist())
+        self.done_pub.publish(Bool(data=True))
+        rospy.loginfo('identification_run: done')
+
+
+def main():
+    rospy.init_node('identification_run')
+    try:
+        IdentificationRun().run()
+    except RuntimeError as err:
+        rospy.logfatal('identification_run: %s', err)
+        raise SystemExit(1)
+    except rospy.ROSInterruptException:
+        pass

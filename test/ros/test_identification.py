@@ -1,0 +1,54 @@
+#!/usr/bin/env python3
+"""rostest end to end: a simulated identification run, recorded to a real bag, gives back the model."""
+import os
+import re
+import tempfile
+import threading
+import unittest
+
+import rosbag
+import rospy
+import rostest
+from geometry_msgs.msg import PoseStamped, Twist
+from std_msgs.msg import Bool
+
+from omni_nav.core.robot import load_robot
+from omni_nav.ros.waiting import wait_for_clock, wait_until
+from omni_nav.tools import estimate_model
+
+
+class Identification(unittest.TestCase):
+    def test_recovers_the_simulator_model(self):
+        folder = tempfile.mkdtemp(prefix='omni_nav_ident_')
+        path = os.path.join(folder, 'identification.bag')
+        bag = rosbag.Bag(path, 'w')
+        lock = threading.Lock()
+        done = []
+
+        def record(topic):
+            def write(msg):
+                with lock:
+                    if not done:
+                        bag.write(topic, msg, msg.header.stamp if hasattr(msg, 'header') else rospy.Time.now())
+            return write
+        rospy.Subscriber('/pose', PoseStamped, record('/pose'))
+        rospy.Subscriber('/cmd_vel', Twist, record('/cmd_vel'))
+        rospy.Subscriber('identification_run/done', Bool, lambda m: done.append(m.data))
+        self.assertTrue(wait_for_clock())
+        self.assertTrue(wait_until(lambda: done, 200.0), 'identification run did not finish')
+        with lock:
+            bag.close()
+        out_yaml = os.path.join(folder, 'model.yaml')
+        self.assertEqual(estimate_model.main([path, '--yaml', out_yaml]), 0)
+        text = open(out_yaml).read()
+        k = [float(v) for v in re.search(r'k: \[([^\]]*)\]', text).group(1).split(',')]
+        tau = [float(v) for v in re.search(r'tau: \[([^\]]*)\]', text).group(1).split(',')]
+        truth = load_robot('omni').model
+        for axis, (ki, ti, m) in enumerate(zip(k, tau, truth)):
+            self.assertAlmostEqual(ki, m.k, delta=0.05 * m.k, msg='k of axis %d: %s' % (axis, text))
+            self.assertAlmostEqual(ti, m.tau_s, delta=0.05 * m.tau_s, msg='tau of axis %d: %s' % (axis, text))
+
+
+if __name__ == '__main__':
+    rospy.init_node('test_identification')
+    rostest.rosrun('omni_nav', 'identification', Identification)

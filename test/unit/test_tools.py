@@ -1,0 +1,145 @@
+"""Identification, tuning and report tools on synthetic data; bad input."""
+import math
+
+import numpy as np
+import pytest
+
+from omni_nav.core.identification import find_steps, identify, simulate_axis, world_commands
+from omni_nav.core.tuning import closed_loop_matrix, ziegler_nichols
+from omni_nav.tools import estimate_model, step_report, tune_pid
+from omni_nav.tools.records import write_csv
+from omni_nav.tools.step_analysis import split_by_setpoint
+
+TRUE = {'x': (0.85, 0.22), 'y': (0.78, 0.18), 'theta': (0.9, 0.1)}
+
+
+def synthetic_steps(seed=0, noise=0.002):
+    """Step tests on each axis (as identification_run does) through known k, tau, plus noise."""
+    rng = np.random.default_rng(seed)
+    dt = 1.0 / 120.0
+    plan = []
+    sign = 1.0
+    for axis, speeds in (('x', (0.6, 1.0)), ('y', (0.8, 1.2)), ('theta', (2.0, 3.14))):
+        for s in speeds:
+            plan.append((axis, sign * s, 1.5))
+            plan.append((axis, 0.0, 1.5))
+            sign = -sign
+    t_all, u_all = [], []
+    t = 0.0
+    for axis, value, duration in [('x', 0.0, 1.0)] + plan:
+        n = int(round(duration / dt))
+        u = np.zeros((n, 3))
+        u[:, ('x', 'y', 'theta').index(axis)] = value
+        t_all.append(t + dt * np.arange(n))
+        u_all.append(u)
+        t += n * dt
+    t = np.concatenate(t_all)
+    u = np.concatenate(u_all)
+    pose = np.stack([simulate_axis(t, u[:, a], 0.0, *TRUE[name]) for a, name in enumerate(('x', 'y', 'theta'))],
+                    axis=1)
+    pose += rng.normal(0.0, noise, pose.shape)
+    return t, u, pose
+
+
+def test_identify_recovers_known_parameters_within_5_percent():
+    t, u, pose = synthetic_steps()
+    fits, means = identify(t, u, pose)
+    assert len(fits) == 6
+    for axis, (k, tau) in TRUE.items():
+        assert means[axis][0] == pytest.approx(k, rel=0.05)
+        assert means[axis][1] == pytest.approx(tau, rel=0.05)
+
+
+def test_world_commands_rotate_body_commands():
+    t = np.array([0.0, 1.0])
+    pose = np.array([[0.0, 0.0, math.pi / 2], [0.0, 0.0, math.pi / 2]])
+    u = world_commands(t, np.array([[1.0, 0.0, 0.0], [1.0, 0.0, 0.0]]), t, pose)
+    np.testing.assert_allclose(u[0], [0.0, 1.0, 0.0], atol=1e-12)
+
+
+def test_no_step_in_the_data():
+    t = np.linspace(0, 5, 600)
+    assert find_steps(t, np.zeros((600, 3))) == []
+
+
+def test_estimate_model_cli(tmp_path, capsys):
+    t, u, pose = synthetic_steps(seed=2)
+    path = str(tmp_path / 'steps.csv')
+    write_csv(path, t, pose=pose, cmd=u)          # theta = 0: body = world commands
+    out_yaml = str(tmp_path / 'model.yaml')
+    assert estimate_model.main([path, '--yaml', out_yaml]) == 0
+    text = capsys.readouterr().out
+    assert 'final (mean)' in text and 'black_box:' in text
+    assert 'k: [0.8' in open(out_yaml).read()
+
+
+@pytest.mark.parametrize('content,message', [
+    ('t,x,y,theta\n0,0,0,0\n1,0,0,0\n', 'no cmd samples'),
+    ('t,x,y,theta,vx,vy,wz\n' + ''.join('%d,0,0,0,0,0,0\n' % i for i in range(50)), 'no step found'),
+    ('t,x,y,theta,vx,vy,wz\n0,0,0,0,1,0,0\n', 'only 1 samples'),
+])
+def test_estimate_model_bad_input_exit_2(tmp_path, capsys, content, message):
+    path = tmp_path / 'bad.csv'
+    path.write_text(content)
+    assert estimate_model.main([str(path)]) == 2
+    assert message in capsys.readouterr().err
+
+
+def test_estimate_model_missing_file_and_bag_without_topics(tmp_path, capsys):
+    assert estimate_model.main([str(tmp_path / 'none.bag')]) == 2
+    assert 'does not exist' in capsys.readouterr().err
+    rosbag = pytest.importorskip('rosbag')
+    from std_msgs.msg import String
+    bag_path = str(tmp_path / 'other.bag')
+    with rosbag.Bag(bag_path, 'w') as bag:
+        bag.write('/chatter', String(data='hi'))
+    assert estimate_model.main([bag_path]) == 2
+    assert 'lacks topic' in capsys.readouterr().err
+
+
+def test_ziegler_nichols_finds_the_stability_limit():
+    zn = ziegler_nichols(0.807, 0.207)
+    radius = [max(abs(np.linalg.eigvals(closed_loop_matrix(0.807, 0.207, 0.01, 1, kp))))
+              for kp in (zn.k_max * 0.99, zn.k_max * 1.01)]
+    assert radius[0] < 1.0 < radius[1]
+    assert zn.f_o > 0
+    rules = zn.rules()
+    assert rules['P'][0] == pytest.approx(0.5 * zn.k_max)
+    assert rules['PI'][1] == pytest.approx(1.2 * rules['PI'][0] * zn.f_o)
+    assert rules['PID'][2] == pytest.approx(0.125 * rules['PID'][0] / zn.f_o)
+    assert rules['thesis start (P / 5)'][0] == pytest.approx(rules['P'][0] / 5)
+    # More delay in the loop lowers the ultimate gain.
+    assert ziegler_nichols(0.807, 0.207, delay_samples=5).k_max < zn.k_max
+
+
+def test_tune_pid_cli(capsys):
+    assert tune_pid.main(['--robot', 'omni']) == 0
+    out = capsys.readouterr().out
+    assert 'K_max' in out and 'thesis final' in out and 'pass' in out
+
+
+def test_split_by_setpoint_and_step_report(tmp_path, capsys):
+    t = np.linspace(0, 10, 1201)
+    targets = [(1.0, 0.0, 0.0), (1.0, 1.0, 0.5)]
+    pose = np.zeros((t.size, 3))
+    first = t < 5
+    pose[first, 0] = 1 - np.exp(-t[first] / 0.5)
+    pose[~first, 0] = 1.0
+    pose[~first, 1] = 1 - np.exp(-(t[~first] - 5) / 0.5)
+    pose[~first, 2] = 0.5 * (1 - np.exp(-(t[~first] - 5) / 0.5))
+    sp = np.array([targets[0] if ti < 5 else targets[1] for ti in t])
+    segments = split_by_setpoint(t, pose, t, sp)
+    assert [s[0] for s in segments] == targets
+    path = str(tmp_path / 'run.csv')
+    write_csv(path, t, pose=pose, setpoint=sp)
+    assert step_report.main([path, '--out-dir', str(tmp_path)]) == 0
+    out = capsys.readouterr().out
+    assert out.count('| 1 |') == 3 and out.count('| 2 |') == 3 and 'all pass' in out
+    assert (tmp_path / 'run_report.png').stat().st_size > 1000
+
+
+def test_step_report_without_setpoints_exit_2(tmp_path, capsys):
+    path = str(tmp_path / 'run.csv')
+    write_csv(path, np.linspace(0, 1, 10), pose=np.zeros((10, 3)))
+    assert step_report.main([path]) == 2
+    assert 'no setpoint samples' in capsys.readouterr().err
