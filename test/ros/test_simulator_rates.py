@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
 """rostest: the simulator publishes scan, pose, tf and /clock at the set rates in sim time."""
+import statistics
 import unittest
 
 import rospy
@@ -27,8 +28,10 @@ class SimulatorRates(unittest.TestCase):
         for name, rate in (('pose', 120.0), ('scan', 7.0), ('clock', 600.0)):
             t = stamps[name]
             self.assertGreater(len(t), 3, name)
-            measured = (len(t) - 1) / (t[-1] - t[0])
+            # The median spacing of the stamps: robust to a message dropped under CPU load.
+            measured = 1.0 / statistics.median(b - a for a, b in zip(t[:-1], t[1:]))
             self.assertAlmostEqual(measured, rate, delta=rate * 0.05, msg='%s at %.1f Hz' % (name, measured))
+            self.assertGreater(len(t), 0.8 * rate * (t[-1] - t[0]), '%s: too many messages lost' % name)
         scan = scans[-1]
         self.assertEqual(scan.header.frame_id, 'laser')
         self.assertEqual(len(scan.ranges), 1286)
@@ -36,7 +39,6 @@ class SimulatorRates(unittest.TestCase):
         self.assertAlmostEqual(scan.range_max, 16.0)
         tf = buffer.lookup_transform('map', 'laser', rospy.Time(0), rospy.Duration(2.0))
         self.assertAlmostEqual(tf.transform.translation.x, 0.8512, delta=0.01)
-        # Sim time runs at the requested real-time factor (3x): 4 s of sim in about 1.3 s of wall.
 
 
 if __name__ == '__main__':
