@@ -29,3 +29,8 @@ def median_time(func, number, repeat=7):
             func()
         samples.append((time.perf_counter() - start) / number)
     return statistics.median(samples)
+
+
+def shared_dir():
+    """The shared/ folder beside the repository (benchmark data)."""
+    return os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'shared'))

@@ -9,8 +9,8 @@ from omni_nav.core import costmap as cm
 from omni_nav.core.grid_map import GridMap
 from omni_nav.core.local_costmap import LocalCostmap, LocalCostmapParams
 from omni_nav.core.raytrace import bresenham_line, bresenham_rays
-from omni_nav.core.vfh import (CLEAR, DETOUR, STUCK, VfhFilter, VfhParams, line_costs, line_costs_loop,
-                               scan_order)
+from omni_nav.core.vfh import (CLEAR, DETOUR, STUCK, VfhFilter, VfhParams, footprint_kernel, line_costs,
+                               line_costs_loop, scan_order)
 
 
 @pytest.mark.parametrize('end', [(7, 2), (2, 7), (-7, 2), (-2, -7), (7, -7), (0, 5), (-5, 0), (3, 3),
@@ -122,12 +122,26 @@ def test_previous_direction_preference_stops_side_flipping():
     assert sticky.filter(grid, pose, sub).direction_rad < 0
 
 
-def test_footprint_aware_costs_see_a_narrow_gap_as_closed():
+def test_footprint_configuration_space():
     grid = wall_costmap(rows=(0, 60))
-    grid.data[28:32, 30:33] = 0                   # a 20 cm slot in the wall
+    grid.data[26:34, 30:33] = 0                   # a 40 cm slot in the wall
     pose, sub = (1.0, 1.5, 0.0), (2.2, 1.5, 0.0)
-    assert VfhFilter(VfhParams()).filter(grid, pose, sub).status == CLEAR
-    assert VfhFilter(VfhParams(footprint_radius_m=0.2)).filter(grid, pose, sub).status != CLEAR
+    assert VfhFilter(VfhParams()).filter(grid, pose, sub).status == CLEAR       # a point passes
+    narrow = ((0.25, 0.15), (-0.25, 0.15), (-0.25, -0.15), (0.25, -0.15))    # 0.5 x 0.3 m
+    wide = ((0.15, 0.25), (-0.15, 0.25), (-0.15, -0.25), (0.15, -0.25))      # the same turned 90 deg
+    params = VfhParams(cost_threshold=99, footprint_padding_m=0.02)
+    assert VfhFilter(params.with_values(footprint=narrow)).filter(grid, pose, sub).status == CLEAR
+    assert VfhFilter(params.with_values(footprint=wide)).filter(grid, pose, sub).status != CLEAR
+    # The same rectangle at heading 90 deg is the wide one.
+    turned = (1.0, 1.5, math.pi / 2)
+    assert VfhFilter(params.with_values(footprint=narrow)).filter(grid, turned, sub).status != CLEAR
+
+
+def test_footprint_kernel_covers_the_rotated_rectangle():
+    kernel = footprint_kernel(((0.2, 0.1), (-0.2, 0.1), (-0.2, -0.1), (0.2, -0.1)), 0.0, 0.05, 0.0)
+    assert kernel.sum() == 9 * 5              # x -0.2..0.2, y -0.1..0.1 at 5 cm
+    turned = footprint_kernel(((0.2, 0.1), (-0.2, 0.1), (-0.2, -0.1), (0.2, -0.1)), math.pi / 2, 0.05, 0.0)
+    np.testing.assert_array_equal(turned, kernel.T)
 
 
 def test_local_costmap_marks_clears_and_inflates():

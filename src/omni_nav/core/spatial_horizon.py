@@ -132,8 +132,13 @@ class SpatialHorizon:
         pts = self.points[self.progress_index:]
         return float(np.sum(np.hypot(*np.diff(pts, axis=0).T))) if len(pts) > 1 else 0.0
 
-    def update(self, pose, now):
-        """The subgoal (Pose2D) for the robot at ``pose``; also tracks progress."""
+    def update(self, pose, now, line_of_sight=None):
+        """The subgoal (Pose2D) for the robot at ``pose``; also tracks progress.
+
+        ``line_of_sight``: optional object with ``clear(a, b)``; a subgoal the
+        robot cannot see straight is pulled back along the path to the
+        farthest visible path point (beyond the thesis).
+        """
         p = self.params
         pos = (pose[0], pose[1])
         # The first update of a path looks along all of it, later ones only ahead.
@@ -151,6 +156,8 @@ class SpatialHorizon:
             self.subgoal = self.goal
             return self.subgoal
         x, y, j = exit_point
+        if line_of_sight is not None and not line_of_sight.clear(pos, (x, y)):
+            x, y, j = self._visible_point(pos, j, line_of_sight, (x, y))
         if p.subgoal_orientation == 'tangent':
             a, b = self.points[max(j - 1, 0)], self.points[min(j, len(self.points) - 1)]
             yaw = math.atan2(b[1] - a[1], b[0] - a[0]) if np.any(a != b) else self.goal.theta
@@ -158,6 +165,13 @@ class SpatialHorizon:
             yaw = self.goal.theta
         self.subgoal = Pose2D(x, y, yaw)
         return self.subgoal
+
+    def _visible_point(self, pos, j, line_of_sight, fallback):
+        """Farthest path point between the progress point and index ``j`` seen from ``pos``."""
+        for i in range(j - 1, self.progress_index, -1):
+            if line_of_sight.clear(pos, self.points[i]):
+                return self.points[i, 0], self.points[i, 1], i
+        return fallback[0], fallback[1], j
 
     def deviation(self, pose):
         """Distance [m] from the robot to the nearest point of the path."""

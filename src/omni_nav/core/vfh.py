@@ -11,8 +11,12 @@ is, the radius shrinks by ``radius_step_m`` down to ``min_radius_m``; if
 still none, the robot holds position and the result says ``stuck``.
 
 Beyond the thesis, each switchable:
-- ``footprint_radius_m`` > 0: the costmap is dilated by the robot radius
-  before the lines are costed, so a line clear for a point is clear for the body;
+- ``footprint``: the lines are costed on the configuration space of the
+  robot's real footprint (padded by ``footprint_padding_m``) at its current
+  heading: every cell where the footprint would touch a lethal cell counts
+  as lethal.  An omnidirectional robot translates without turning, so at a
+  fixed heading this is exact (a disk of the circumscribed radius would shut
+  gaps a rectangle passes, the inscribed one would let corners hit);
 - ``hysteresis``: two thresholds (VFH+); a direction is blocked above
   ``cost_threshold``, free below ``cost_threshold_low``, and keeps its last
   state in between;
@@ -54,7 +58,8 @@ class VfhParams:
     radius_step_m: float = 0.2
     min_radius_m: float = 0.3
     max_radius_m: float = 2.5             # the circle never leaves the local costmap
-    footprint_radius_m: float = 0.0       # 0: thesis (point robot)
+    footprint: tuple = ()                 # polygon in base_link [m]; empty: thesis (point robot)
+    footprint_padding_m: float = 0.05     # safety margin around the footprint
     escape: bool = False                  # thesis: False
 
     def validate(self):
@@ -66,8 +71,10 @@ class VfhParams:
             raise ValueError('line_cost must be max or sum')
         if self.radius_step_m <= 0 or self.min_radius_m <= 0 or self.max_radius_m < self.min_radius_m:
             raise ValueError('need radius_step_m > 0 and 0 < min_radius_m <= max_radius_m')
-        if self.previous_weight < 0 or self.footprint_radius_m < 0:
-            raise ValueError('previous_weight and footprint_radius_m must be >= 0')
+        if self.previous_weight < 0 or self.footprint_padding_m < 0:
+            raise ValueError('previous_weight and footprint_padding_m must be >= 0')
+        if self.footprint and len(self.footprint) < 3:
+            raise ValueError('footprint needs at least 3 points')
         return self
 
     def with_values(self, **changes):
@@ -129,28 +136,74 @@ def line_costs_loop(values, origin, resolution, start_xy, ends_x, ends_y, unknow
     return np.array(out)
 
 
-def dilate(values, resolution, radius_m):
-    """Max filter of the costmap values over a disk of ``radius_m`` (footprint-aware costs)."""
-    r = int(math.ceil(radius_m / resolution))
-    if r <= 0:
+def footprint_kernel(footprint, theta, resolution, padding):
+    """Cells covered by the padded footprint rotated by ``theta``: a centred boolean kernel."""
+    pts = np.asarray(footprint, dtype=float)
+    c, s = math.cos(theta), math.sin(theta)
+    rot = pts @ np.array([[c, s], [-s, c]])
+    reach = float(np.max(np.hypot(rot[:, 0], rot[:, 1]))) + padding
+    n = int(math.ceil(reach / resolution))
+    ys, xs = np.mgrid[-n:n + 1, -n:n + 1] * resolution
+    inside = np.ones(xs.shape, dtype=bool)
+    # Convex footprint: inside every edge's half plane, moved out by the padding.
+    area = 0.5 * np.sum(rot[:, 0] * np.roll(rot[:, 1], -1) - np.roll(rot[:, 0], -1) * rot[:, 1])
+    for (x1, y1), (x2, y2) in zip(rot, np.roll(rot, -1, axis=0)):
+        ex, ey = x2 - x1, y2 - y1
+        length = math.hypot(ex, ey)
+        outward = (ey / length, -ex / length) if area > 0 else (-ey / length, ex / length)
+        inside &= (xs - x1) * outward[0] + (ys - y1) * outward[1] <= padding + 1e-9
+    return inside
+
+
+def footprint_values(values, resolution, footprint, theta, padding, lethal=100):
+    """Costmap values with every cell where the footprint would hit a lethal cell set to 100.
+
+    The footprint is assumed point-symmetric about base_link (the robots' rectangles are),
+    so the configuration-space obstacle is the lethal set dilated by the footprint itself.
+    """
+    if not footprint:
         return values
-    yy, xx = np.mgrid[-r:r + 1, -r:r + 1]
-    disk = (xx * xx + yy * yy) <= (radius_m / resolution) ** 2
-    return ndimage.grey_dilation(values, footprint=disk, mode='constant', cval=-1)
+    kernel = footprint_kernel(footprint, theta, resolution, padding)
+    blocked = ndimage.binary_dilation(values >= lethal, structure=kernel)
+    out = values.copy()
+    out[blocked] = 100
+    return out
 
 
 def preset(name, robot=None):
     """``thesis``: section 6.3.1 as written; ``improved``: every improvement on.
 
-    The improved footprint radius covers the corners the inscribed-radius
-    inflation misses: circumscribed - inscribed radius.
+    Improved: the footprint configuration space decides, so only lines on
+    which the padded footprint would touch an obstacle (100) or cells inside
+    the inscribed radius (99) are blocked; the hysteresis band is 85..99.
     """
     if name == 'thesis':
         return VfhParams()
     if name == 'improved':
-        extra = 0.1 if robot is None else robot.circumscribed_radius_m - robot.inscribed_radius_m
-        return VfhParams(footprint_radius_m=extra, hysteresis=True, previous_weight=0.5, escape=True)
+        footprint = tuple(robot.footprint) if robot is not None else ()
+        return VfhParams(footprint=footprint, cost_threshold=99.0, cost_threshold_low=85.0, hysteresis=True,
+                         previous_weight=0.5, escape=True)
     raise ValueError('VFH preset must be thesis or improved, got %r' % name)
+
+
+class LineOfSight:
+    """Is the straight line between two points free on a costmap? (VFH's line cost.)
+
+    Used by the improved spatial horizon to pull a subgoal that hides behind
+    an obstacle back along the path to the farthest visible point.
+    """
+
+    def __init__(self, costmap, params, theta=0.0):
+        self.costmap = costmap
+        self.params = params
+        self.values = footprint_values(costmap.data, costmap.resolution, params.footprint, theta,
+                                       params.footprint_padding_m)
+
+    def clear(self, start, end):
+        """True when every cell of the Bresenham line costs less than the threshold."""
+        cost = line_costs(self.values, self.costmap.origin, self.costmap.resolution, start[:2],
+                          np.array([end[0]]), np.array([end[1]]), self.params.unknown_cost, 'max')[0]
+        return bool(cost < self.params.cost_threshold)
 
 
 class VfhFilter:
@@ -167,16 +220,32 @@ class VfhFilter:
     def reset(self):
         self.previous_direction = None
         self.blocked_memory = np.zeros(self.params.n_directions, dtype=bool)
-        self._dilated = (None, None)
+        self._cspace = (None, None)
 
-    def _values(self, costmap):
-        """Costmap values, dilated once per costmap when footprint-aware."""
+    def _values(self, costmap, theta, padding):
+        """Costmap values in the footprint's configuration space (cached per costmap, heading, padding)."""
         p = self.params
-        if p.footprint_radius_m <= 0:
+        if not p.footprint:
             return costmap.data
-        if self._dilated[0] is not costmap.data:
-            self._dilated = (costmap.data, dilate(costmap.data, costmap.resolution, p.footprint_radius_m))
-        return self._dilated[1]
+        key = (id(costmap.data), round(theta, 2), padding)
+        if self._cspace[0] != key:
+            self._cspace = (key, footprint_values(costmap.data, costmap.resolution, p.footprint, theta,
+                                                  padding))
+        return self._cspace[1]
+
+    def _start_values(self, costmap, pose):
+        """The values to cost lines on; with ``escape`` a robot already inside its
+        padding (it cut a corner) is judged without the padding, so it can leave."""
+        p = self.params
+        values = self._values(costmap, pose.theta, p.footprint_padding_m)
+        if p.escape and p.footprint and self._cost_here(values, costmap, pose) >= p.cost_threshold:
+            values = self._values(costmap, pose.theta, 0.0)
+        return values
+
+    @staticmethod
+    def _cost_here(values, costmap, pose):
+        col, row = costmap.world_to_cell(pose.x, pose.y)
+        return float(values[row, col]) if costmap.in_bounds(col, row) else 0.0
 
     def filter(self, costmap, pose, subgoal):
         """Set-point for the robot at ``pose`` heading for ``subgoal``."""
@@ -189,7 +258,7 @@ class VfhFilter:
         base = math.atan2(subgoal.y - pose.y, subgoal.x - pose.x)
         angles = wrap_angle(base + 2.0 * math.pi * np.arange(n) / n)
         radius = min(pose.distance_to(subgoal), p.max_radius_m)
-        values = self._values(costmap)
+        values = self._start_values(costmap, pose)
         threshold = self._threshold(values, costmap, pose)
         order = scan_order(n)
         first = True
@@ -220,10 +289,7 @@ class VfhFilter:
         p = self.params
         if not p.escape:
             return p.cost_threshold
-        col, row = costmap.world_to_cell(pose.x, pose.y)
-        if not costmap.in_bounds(col, row):
-            return p.cost_threshold
-        here = float(values[row, col])
+        here = self._cost_here(values, costmap, pose)
         return max(p.cost_threshold, min(here + 1.0, 99.0))
 
     def _admissible(self, costs, angles, threshold):

@@ -19,7 +19,7 @@ from omni_nav.core.local_costmap import LocalCostmap, LocalCostmapParams
 from omni_nav.core.planner import GlobalPlanner, PlannerParams, PlanningError
 from omni_nav.core.position_controller import REACHED, ControllerParams, PositionController
 from omni_nav.core.spatial_horizon import HorizonParams, SpatialHorizon
-from omni_nav.core.vfh import CLEAR, STUCK, VfhFilter, VfhParams
+from omni_nav.core.vfh import CLEAR, STUCK, LineOfSight, VfhFilter, VfhParams
 from omni_nav.core.vfh import preset as vfh_preset
 from omni_nav.sim.faults import DelayLine, Faults
 from omni_nav.sim.simulation import Simulation
@@ -39,25 +39,26 @@ class NavConfig:
     costmap: LocalCostmapParams = field(default_factory=LocalCostmapParams)
     vfh: VfhParams = field(default_factory=VfhParams)
     replan_on_obstacles: bool = False    # observed obstacles go into the global plan
+    line_of_sight: bool = False          # pull hidden subgoals back along the path
     goal_tolerance_m: float = 0.5        # make_plan tolerance
 
 
 def nav_config(robot, variant='improved', **horizon):
     """The navigation layer for ``robot``: the ``thesis`` VFH or the ``improved`` stack.
 
-    ``improved`` plans with the circumscribed radius as the lethal zone (the
-    corners of a square robot), uses the footprint-aware VFH with
-    hysteresis, direction preference and escape, and replans with the
+    ``improved`` plans with a 5 cm padding on the inscribed radius, uses the
+    footprint-aware VFH with hysteresis, direction preference and escape,
+    pulls hidden subgoals back along the path, and replans with the
     obstacles the lidar has seen.
     """
     improved = variant == 'improved'
-    r_plan = robot.circumscribed_radius_m if improved else robot.inscribed_radius_m
+    r_plan = robot.inscribed_radius_m + (0.05 if improved else 0.0)
     return NavConfig(
         planner=PlannerParams(inscribed_radius_m=r_plan, inflation_radius_m=max(0.55, r_plan + 0.1)),
         horizon=HorizonParams(**horizon),
         costmap=LocalCostmapParams(inscribed_radius_m=robot.inscribed_radius_m,
                                    inflation_radius_m=max(0.55, robot.inscribed_radius_m + 0.1)),
-        vfh=vfh_preset(variant, robot), replan_on_obstacles=improved)
+        vfh=vfh_preset(variant, robot), replan_on_obstacles=improved, line_of_sight=improved)
 
 
 @dataclass
@@ -183,7 +184,9 @@ class _Stack:
         if self.horizon.points is None:
             if not self.make_plan(self.pose, now):
                 return
-        subgoal = self.horizon.update(self.pose, now)
+        los = LineOfSight(self.costmap.grid(), self.nav.vfh, self.pose.theta) \
+            if self.nav.line_of_sight and self.have_costmap else None
+        subgoal = self.horizon.update(self.pose, now, los)
         result = None
         if self.nav.vfh.enabled and self.have_costmap:
             result = self.vfh.filter(self.costmap.grid(), self.pose, subgoal)

@@ -10,7 +10,8 @@ costs, hysteresis, a preference for the previous direction, escape.  With
 | ~robot | omni | robot YAML: footprint radii of the improved variant |
 | ~variant | improved | thesis or improved |
 | ~enabled | true | false: subgoal -> setpoint unchanged |
-| ~cost_threshold | 50 | lines at or above are blocked (0..100) |
+| ~cost_threshold | thesis 50, improved 99 | lines at or above are blocked (0..100) |
+| ~footprint_padding | 0.05 | improved: margin around the footprint [m] |
 | ~min_radius, ~radius_step | 0.3, 0.2 | radius shrinking [m] |
 | ~rate | 10.0 | evaluations [Hz] |
 | ~max_costmap_age | 1.0 | older costmap -> hold position [s] |
@@ -43,7 +44,7 @@ from omni_nav.ros.params import ParamError, get_choice, get_float, run_node
 
 OVERRIDES = {'cost_threshold': 'cost_threshold', 'min_radius': 'min_radius_m',
              'radius_step': 'radius_step_m', 'max_radius': 'max_radius_m',
-             'footprint_radius': 'footprint_radius_m', 'previous_weight': 'previous_weight',
+             'footprint_padding': 'footprint_padding_m', 'previous_weight': 'previous_weight',
              'unknown_cost': 'unknown_cost'}
 
 

@@ -1,0 +1,157 @@
+#!/usr/bin/env python3
+"""Compute cost: planner (Moving AI, 1000 x 1000), VFH, lidar, controller, costmap, runner.
+
+Timings are medians of several runs on this machine; comparisons are ratios
+measured in the same run.  ``--full`` plans every Moving AI scenario
+(quick: every 20th).
+"""
+import math
+import os
+import sys
+import time
+
+import numpy as np
+
+from bench_common import header, median_time, shared_dir
+
+from omni_nav.core.costmap import inflate
+from omni_nav.core.grid_search import search
+from omni_nav.core.local_costmap import LocalCostmap, LocalCostmapParams
+from omni_nav.core.movingai import read_map, read_scen
+from omni_nav.core.position_controller import ControllerParams, PositionController
+from omni_nav.core.robot import load_robot
+from omni_nav.core.thesis_experiments import EXPERIMENTS
+from omni_nav.core.vfh import VfhFilter, VfhParams, line_costs, line_costs_loop
+from omni_nav.sim.lidar import Lidar
+from omni_nav.sim.runner import Scenario, run_scenario
+from omni_nav.sim.world import load_world
+
+MAPS = os.path.join(os.path.dirname(__file__), '..', 'maps')
+
+
+def movingai(full):
+    base = os.path.join(shared_dir(), 'benchmarks', 'movingai')
+    rows = []
+    for folder in sorted(os.listdir(os.path.join(base, 'scen'))):
+        for name in sorted(os.listdir(os.path.join(base, 'scen', folder))):
+            scen = read_scen(os.path.join(base, 'scen', folder, name))
+            grid = read_map(os.path.join(base, scen[0].map_name))
+            mult = np.where(grid, 1.0, -1.0)
+            chosen = scen if full else scen[::20]
+            optimal, times = 0, []
+            for s in chosen:
+                start = time.perf_counter()
+                cost, _, _ = search(mult, (s.start[1], s.start[0]), (s.goal[1], s.goal[0]))
+                times.append(time.perf_counter() - start)
+                optimal += abs(cost - s.optimal_length) <= s.length_tolerance()
+            rows.append((name.replace('.map.scen', ''), len(chosen), optimal, np.mean(times), np.max(times)))
+            print('  movingai %-16s %5d scenarios' % (rows[-1][0], len(chosen)), file=sys.stderr, flush=True)
+    return rows
+
+
+def random_map(seed=7, size=1000, rectangles=250):
+    """The issue's benchmark map: 0.05 m cells, 250 random rectangles, inflated."""
+    rng = np.random.default_rng(seed)
+    lethal = np.zeros((size, size), dtype=bool)
+    for _ in range(rectangles):
+        r, c = rng.integers(0, size, 2)
+        h, w = rng.integers(5, 40, 2)
+        lethal[r:r + h, c:c + w] = True
+    lethal[:30, :30] = lethal[-30:, -30:] = False
+    costs = inflate(lethal, np.zeros_like(lethal), 0.05, 0.25, 0.55, 10.0)
+    return np.where(costs >= 253, -1.0, 1.0 + 3.0 * costs / 50.0), costs
+
+
+def planners_1000():
+    mult, costs = random_map()
+    start, goal = (10, 10), (989, 989)
+    search(mult, start, goal)    # compile
+    out = []
+    for label, astar in (('omni_nav A* (numba)', True), ('omni_nav Dijkstra (numba)', False)):
+        times = []
+        for _ in range(5):
+            t0 = time.perf_counter()
+            cost, cells, expanded = search(mult, start, goal, astar)
+            times.append(time.perf_counter() - t0)
+        out.append((label, float(np.median(times)), cost, expanded))
+    try:
+        from skimage.graph import MCP_Geometric
+        cost_grid = np.where(mult < 0, np.inf, mult)
+        times = []
+        for _ in range(3):
+            t0 = time.perf_counter()
+            mcp = MCP_Geometric(cost_grid)
+            cum, _ = mcp.find_costs([start], [goal])
+            mcp.traceback(goal)
+            times.append(time.perf_counter() - t0)
+        out.append(('scikit-image MCP_Geometric', float(np.median(times)), float(cum[goal]), None))
+    except ImportError:
+        pass
+    return out
+
+
+def vfh_timing():
+    world = load_world(os.path.join(MAPS, 'world_s_shape.yaml'))
+    cmap = LocalCostmap(LocalCostmapParams())
+    lidar = Lidar(world)
+    pose = (-0.9, -1.5, 0.0)
+    cmap.update(lidar.scan(pose), lidar.spec.angles(), pose, pose[:2], 0.0, lidar.spec.range_min)
+    grid = cmap.grid()
+    ang = np.linspace(-math.pi, math.pi, 360, endpoint=False)
+    ex, ey = pose[0] + 2.5 * np.cos(ang), pose[1] + 2.5 * np.sin(ang)
+    args = (grid.data, grid.origin, grid.resolution, pose[:2], ex, ey, 0.0)
+    vec = median_time(lambda: line_costs(*args), 50)
+    loop = median_time(lambda: line_costs_loop(*args), 3, repeat=3)
+    vfh = VfhFilter(VfhParams())
+    full = median_time(lambda: vfh.filter(grid, pose, (1.6, -1.5, 0.0)), 50)
+    scan = median_time(lambda: lidar.scan((0.0, -1.0, 0.3)), 30)
+    ranges = lidar.scan(pose)
+    update = median_time(lambda: cmap.update(ranges, lidar.spec.angles(), pose, pose[:2], 1.0,
+                                             lidar.spec.range_min), 20)
+    return vec, loop, full, scan, update
+
+
+def controller_and_runner():
+    ctrl = PositionController(ControllerParams())
+    ctrl.set_goal((3.1, 0.1, 0.9389))
+    update = median_time(lambda: ctrl.update((0.8512, -2.5971, -1.5089), 0.01), 20000)
+    exp = EXPERIMENTS['omni_step']
+    scenario = Scenario(load_robot('omni'), exp.start, [exp.goal])
+    wall = median_time(lambda: run_scenario(scenario), 1, repeat=5)
+    sim = run_scenario(scenario).t[-1]
+    return update, wall, sim
+
+
+def main():
+    full = '--full' in sys.argv
+    print(header('Compute cost'))
+    print('### Global planner: Moving AI benchmarks (8-connected, no corner cutting)\n')
+    print('Each .scen optimal length is printed rounded; "optimal" means equal within that rounding '
+          '(plus 1e-6 relative). %s.\n' % ('All scenarios' if full else 'Every 20th scenario'))
+    print('| map | scenarios | optimal | mean [ms] | worst [ms] |')
+    print('|---|---|---|---|---|')
+    for name, n, opt, mean, worst in movingai(full):
+        print('| %s | %d | %d (%.1f %%) | %.2f | %.1f |' % (name, n, opt, 100.0 * opt / n, mean * 1e3, worst * 1e3))
+    print('\n### Global planner: 1000 x 1000 cells (0.05 m), 250 random rectangles, inflated, corner to corner\n')
+    print('| planner | median [ms] | path cost | cells expanded |')
+    print('|---|---|---|---|')
+    for label, t, cost, expanded in planners_1000():
+        print('| %s | %.1f | %.1f | %s |' % (label, t * 1e3, cost, expanded if expanded is not None else '-'))
+    print('| C++ GlobalPlanner / navfn (issue figures, not measured here) | 45 / 29 | | |')
+    vec, loop, vfh, scan, update = vfh_timing()
+    ctrl, wall, sim = controller_and_runner()
+    print('\n### Per-cycle costs\n')
+    print('| measurement | median | target |')
+    print('|---|---|---|')
+    print('| VFH line costs, 360 rays of 2.5 m on the 6 x 6 m window, vectorised | %.3f ms | < 1 ms |' % (vec * 1e3))
+    print('| the same, plain per-ray Python loop | %.1f ms (%.0fx slower) | |' % (loop * 1e3, loop / vec))
+    print('| one full VFH evaluation (thesis variant, S-shape) | %.3f ms | |' % (vfh * 1e3))
+    print('| lidar scan, 1286 beams, ray cast on the world | %.2f ms | < 5 ms |' % (scan * 1e3))
+    print('| local costmap update from one scan (mark, clear, inflate) | %.2f ms | |' % (update * 1e3))
+    print('| one position-controller update | %.1f us | < 50 us |' % (ctrl * 1e6))
+    print('| headless runner, thesis step (%.1f s simulated) | %.3f s = %.0fx real time | >= 50x |'
+          % (sim, wall, sim / wall))
+
+
+if __name__ == '__main__':
+    main()
