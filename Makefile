@@ -10,6 +10,7 @@ WS := $(BUILD)/ws
 RESULTS ?= $(CURDIR)/results
 export ROS_HOME := $(BUILD)/ros_home
 export PYTHONDONTWRITEBYTECODE := 1
+export NUMBA_CACHE_DIR := $(BUILD)/numba_cache
 ENV := source $(WS)/devel/setup.bash &&
 
 DEBS := ros-core-dev catkin python3-rospy python3-rostest python3-roslaunch python3-rosbag \
@@ -20,7 +21,7 @@ DEBS := ros-core-dev catkin python3-rospy python3-rostest python3-roslaunch pyth
 	python3-matplotlib python3-numba python3-tf2-geometry-msgs python3-skimage python3-pytest \
 	python3-hypothesis flake8 catkin-lint rosbash
 
-.PHONY: all setup debs build test unit lint catkin-lint rostest demo bench clean
+.PHONY: all setup debs build test unit lint catkin-lint rostest demo bench bench-full clean
 
 all: build
 
@@ -66,6 +67,9 @@ demo: build
 
 bench: build
 	@$(ENV) $(PYTHON) bench/run_all.py
+
+bench-full: build
+	@$(ENV) $(PYTHON) bench/run_all.py --full
 
 clean:
 	rm -rf $(BUILD)

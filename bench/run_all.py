@@ -5,7 +5,7 @@ import subprocess
 import sys
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-BENCHES = ['bench_controller.py']
+BENCHES = ['bench_compute.py', 'bench_thesis.py', 'bench_barn.py', 'bench_ros.py']
 
 
 def main():
@@ -14,14 +14,14 @@ def main():
     for name in BENCHES:
         print('== %s' % name, flush=True)
         args = [sys.executable, os.path.join(HERE, name)] + ([] if quick else ['--full'])
-        out = subprocess.run(args, capture_output=True, text=True, check=False)
+        out = subprocess.run(args, stdout=subprocess.PIPE, text=True, check=False, cwd=HERE)
         sys.stdout.write(out.stdout)
         if out.returncode != 0:
-            sys.stderr.write(out.stderr)
-            raise SystemExit('%s failed' % name)
+            raise SystemExit('%s failed (exit %d)' % (name, out.returncode))
         chunks.append(out.stdout)
     with open(os.path.join(HERE, 'RESULTS.md'), 'w') as res:
-        res.write('# omni_nav benchmark results\n\nWritten by `make bench`.\n' + ''.join(chunks))
+        res.write('# omni_nav benchmark results\n\nWritten by `make bench` (%s run; `make bench-full` for '
+                  'everything). Progress lines go to stderr.\n' % ('quick' if quick else 'full') + ''.join(chunks))
     print('wrote bench/RESULTS.md')
 
 

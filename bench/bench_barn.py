@@ -1,0 +1,116 @@
+#!/usr/bin/env python3
+"""BARN navigation benchmark: the mecanum robot, full pipeline, obstacles unknown in advance.
+
+Protocol (shared/benchmarks/barn/README.md): start 2.175 m before the field,
+goal 10 m on; success = within 1 m of the goal, no collision, under 100 s;
+score = success x OT / clip(T, 2 OT, 8 OT), OT = reference length / 2 m/s.
+Variants: the thesis VFH, each improvement on its own, and all together.
+Quick: every 5th world, thesis and all improvements; ``--full``: all 50
+worlds and every variant.  Runs in parallel on the machine's cores.
+"""
+import multiprocessing
+import sys
+import time
+
+import numpy as np
+
+from bench_common import header, shared_dir
+
+from omni_nav.core.position_controller import ControllerParams
+from omni_nav.core.robot import load_robot
+from omni_nav.sim.barn import TIME_LIMIT_S, SUCCESS_RADIUS_M, barn_indices, load_barn
+from omni_nav.sim.runner import Scenario, nav_config, run_scenario
+
+DWA = {'success': 88.0, 'collision': 4.8, 'timeout': 7.2, 'time': 33.47, 'score': 0.1693}
+
+
+def variant_config(robot, name):
+    """The NavConfig of a variant: thesis, one improvement, or all."""
+    thesis, improved = nav_config(robot, 'thesis'), nav_config(robot, 'improved')
+    if name == 'thesis':
+        return thesis
+    if name == 'improved':
+        return improved
+    if name == '+footprint':
+        thesis.vfh = thesis.vfh.with_values(footprint=improved.vfh.footprint, cost_threshold=99.0,
+                                            cost_threshold_low=85.0, escape=True)
+        return thesis
+    if name == '+hysteresis':
+        thesis.vfh = thesis.vfh.with_values(hysteresis=True, previous_weight=0.5)
+        return thesis
+    if name == '+replanning':
+        thesis.replan_on_obstacles = thesis.line_of_sight = True
+        return thesis
+    raise ValueError(name)
+
+
+def run_one(job):
+    index, variant = job
+    robot = load_robot('mecanum')
+    case = load_barn(index, shared_dir() + '/benchmarks/barn')
+    start = time.perf_counter()
+    run = run_scenario(Scenario(robot, case.start, [case.goal], world=case.world,
+                                nav=variant_config(robot, variant), timeout_s=TIME_LIMIT_S,
+                                success_radius_m=SUCCESS_RADIUS_M, settle_after_s=0.0,
+                                params=ControllerParams(kp=(2.0, 2.0, 2.0)), stop_on_collision=True))
+    success = run.reached and run.collisions == 0
+    return dict(index=index, variant=variant, success=success, collision=run.collisions > 0,
+                timeout=not run.reached and run.collisions == 0, time=run.time_to_goal_s,
+                score=case.score(success, run.time_to_goal_s), wall=time.perf_counter() - start,
+                sim=float(run.t[-1]) if run.t.size else 0.0)
+
+
+def summarise(rows):
+    n = len(rows)
+    times = [r['time'] for r in rows if r['success']]
+    return (100.0 * sum(r['success'] for r in rows) / n, 100.0 * sum(r['collision'] for r in rows) / n,
+            100.0 * sum(r['timeout'] for r in rows) / n, float(np.mean(times)) if times else float('nan'),
+            float(np.mean([r['score'] for r in rows])), n)
+
+
+def main():
+    full = '--full' in sys.argv
+    indices = barn_indices(shared_dir() + '/benchmarks/barn')
+    if not full:
+        indices = indices[::5]
+    variants = ['thesis', '+footprint', '+hysteresis', '+replanning', 'improved'] if full \
+        else ['thesis', 'improved']
+    jobs = [(i, v) for v in variants for i in indices]
+    rows = []
+    with multiprocessing.Pool() as pool:
+        for k, row in enumerate(pool.imap_unordered(run_one, jobs), 1):
+            rows.append(row)
+            print('  [%3d/%d] world %3d %-12s %s in %.1f s (%.1f s simulated)' % (
+                k, len(jobs), row['index'], row['variant'],
+                'success' if row['success'] else 'collision' if row['collision'] else 'time-out',
+                row['wall'], row['sim']), file=sys.stderr, flush=True)
+    print(header('BARN navigation (%d worlds, mecanum robot, Kp 2)' % len(indices)))
+    print('Headless runner; time-outs include runs that stopped without reaching the goal.\n')
+    print('| variant | worlds | success [%] | collisions [%] | time-outs [%] | mean time [s] | mean score |')
+    print('|---|---|---|---|---|---|---|')
+    print('| DWA baseline (BARN challenge, Jackal) | 300 | %.1f | %.1f | %.1f | %.2f | %.4f |' % (
+        DWA['success'], DWA['collision'], DWA['timeout'], DWA['time'], DWA['score']))
+    for v in variants:
+        s, c, t, mt, sc, n = summarise([r for r in rows if r['variant'] == v])
+        print('| %s | %d | %.1f | %.1f | %.1f | %.2f | %.4f |' % (v, n, s, c, t, mt, sc))
+    print('\nPer difficulty third (BARN index 0-99, 100-199, 200-299): success [%] / mean score\n')
+    print('| variant | easy | medium | hard |')
+    print('|---|---|---|---|')
+    for v in variants:
+        cells = []
+        for lo, hi in ((0, 100), (100, 200), (200, 300)):
+            part = [r for r in rows if r['variant'] == v and lo <= r['index'] < hi]
+            if part:
+                s, _, _, _, sc, _ = summarise(part)
+                cells.append('%.0f / %.3f' % (s, sc))
+            else:
+                cells.append('-')
+        print('| %s | %s |' % (v, ' | '.join(cells)))
+    sim = sum(r['sim'] for r in rows)
+    wall = sum(r['wall'] for r in rows)
+    print('\nHeadless runner speed over these runs: %.0f s simulated in %.0f s of CPU = %.1fx real time.'
+          % (sim, wall, sim / wall))
+
+
+if __name__ == '__main__':
+    main()

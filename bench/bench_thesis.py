@@ -1,0 +1,153 @@
+#!/usr/bin/env python3
+"""The thesis experiments in the headless simulator, printed beside the thesis's figures.
+
+Tables 5.4-5.7 (step responses), the mecanum waypoint run (section 5.3.2),
+look-ahead 0.5-2.5 m (Figs. 6.5-6.7), the obstacle set-ups of Fig. 6.14
+(thesis VFH against the improved stack) and path following with VFH on
+(Fig. 6.16).  Writes plots to bench/plots/.
+"""
+import math
+import os
+
+import numpy as np
+
+from bench_common import header
+
+from omni_nav.core.position_controller import ControllerParams
+from omni_nav.core.robot import load_robot
+from omni_nav.core.thesis_experiments import EXPERIMENTS, MECANUM_WAYPOINTS
+from omni_nav.sim.runner import Scenario, nav_config, run_scenario
+from omni_nav.sim.world import load_world
+from omni_nav.tools.step_analysis import AXES, axis_metrics
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+MAPS = os.path.join(HERE, '..', 'maps')
+PLOTS = os.path.join(HERE, 'plots')
+
+
+def steps():
+    print('### Step experiments (Tables 5.4-5.7): ours / thesis\n')
+    print('Model: the robot YAML default; Algorithm 5.1 at 0.5 m. "vector" limits |v| to 1.2 m/s, '
+          '"per axis, no e_max" clips each axis and drops the error saturation.\n')
+    print('| experiment | saturation | axis | rise [s] | settling [s] | overshoot [%] | steady-state error |')
+    print('|---|---|---|---|---|---|---|')
+    for name, exp in EXPERIMENTS.items():
+        robot = load_robot(exp.robot)
+        per_axis = ControllerParams(kp=(exp.kp,) * 3, saturation_mode='per_axis', error_saturation_m=0.0)
+        for label, params in (('vector', ControllerParams(kp=(exp.kp,) * 3)), ('per axis, no e_max', per_axis)):
+            run = run_scenario(Scenario(robot, exp.start, [exp.goal], params=params))
+            metrics = axis_metrics(run.t, run.pose, exp.goal)
+            for axis in AXES:
+                m = metrics[axis]
+                sse, ov, st, rt = exp.measured[axis]
+                print('| %s | %s | %s | %.2f / %.2f | %.2f / %.2f | %.2f / %.2f | %.4f / %.4f |' % (
+                    name, label, axis, m.rise_time_s, rt, m.settling_time_s, st, m.overshoot_pct, ov,
+                    m.steady_state_error, sse))
+
+
+def waypoints():
+    robot = load_robot('mecanum')
+    run = run_scenario(Scenario(robot, (0.7543, -2.6889, -2.5201), MECANUM_WAYPOINTS, timeout_s=90.0))
+    print('\n### Mecanum waypoints (section 5.3.2), Kp 2.5\n')
+    print('| waypoint | target | reached at [s] | position error at arrival [m] |')
+    print('|---|---|---|---|')
+    for i, (wp, t) in enumerate(zip(MECANUM_WAYPOINTS, run.waypoint_times_s), 1):
+        k = min(int(np.searchsorted(run.t, t)), len(run.t) - 1)
+        print('| %d | (%.2f, %.2f, %.3f) | %.2f | %.4f |' % (i, *wp, t, math.dist(run.pose[k, :2], wp[:2])))
+    final = math.dist(run.pose[-1, :2], MECANUM_WAYPOINTS[-1][:2])
+    print('\nFinal position error after settling: %.4f m (thesis: under 1 cm).' % final)
+
+
+def lookahead():
+    robot = load_robot('omni')
+    world = load_world(os.path.join(MAPS, 'world_s_shape.yaml'))
+    print('\n### Look-ahead distance (Figs. 6.5-6.7): omni robot, S-shape world, improved stack\n')
+    print('| L [m] | mode | reached | time [s] | mean / max distance from the first plan [m] | collisions |')
+    print('|---|---|---|---|---|---|')
+    curves = []
+    for mode in ('continuous', 'stepwise'):
+        for L in (0.5, 1.0, 1.5, 2.0, 2.5):
+            nav = nav_config(robot, 'improved', lookahead_m=L, mode=mode, subgoal_reached_m=min(0.3, L / 2))
+            run = run_scenario(Scenario(robot, world.start, [world.goal], world=world, nav=nav, timeout_s=90.0,
+                                        params=ControllerParams(kp=(2.0,) * 3)))
+            mean, worst = run.path_tracking_error()
+            print('| %.1f | %s | %s | %.1f | %.3f / %.3f | %d |'
+                  % (L, mode, run.reached, run.time_to_goal_s, mean, worst, run.collisions))
+            if mode == 'continuous':
+                curves.append((L, run))
+    plot_runs(os.path.join(PLOTS, 'lookahead.png'), world, curves, 'look-ahead L [m]')
+
+
+def obstacles():
+    print('\n### Obstacle set-ups (Fig. 6.14), Kp 2, thesis VFH vs improved stack\n')
+    print('| robot | world | stack | reached | time [s] | collisions | min clearance [m] | stuck events | replans |')
+    print('|---|---|---|---|---|---|---|---|---|')
+    for robot_name in ('omni', 'mecanum'):
+        robot = load_robot(robot_name)
+        for world_name in ('single_obstacle', 'u_shape', 's_shape'):
+            world = load_world(os.path.join(MAPS, 'world_%s.yaml' % world_name))
+            runs = []
+            for stack in ('thesis', 'improved'):
+                run = run_scenario(Scenario(robot, world.start, [world.goal], world=world,
+                                            nav=nav_config(robot, stack), timeout_s=60.0,
+                                            params=ControllerParams(kp=(2.0,) * 3)))
+                runs.append((stack, run))
+                print('| %s | %s | %s | %s | %.1f | %d | %.3f | %d | %d |' % (
+                    robot_name, world_name, stack, run.reached, run.time_to_goal_s, run.collisions,
+                    run.min_clearance_m, run.stuck_events, run.replans))
+            plot_runs(os.path.join(PLOTS, 'obstacles_%s_%s.png' % (robot_name, world_name)), world, runs, 'stack')
+
+
+def path_following():
+    world = load_world(os.path.join(MAPS, 'world_arena.yaml'))
+    print('\n### Path following with VFH on (Figs. 6.15-6.16), obstacle-free course\n')
+    print('| robot | controller | reached | time [s] | mean / max distance from the path [m] | thesis |')
+    print('|---|---|---|---|---|---|')
+    for robot_name in ('omni', 'mecanum'):
+        robot = load_robot(robot_name)
+        for label, params in (('P, Kp 2', ControllerParams(kp=(2.0,) * 3)),
+                              ('PI, Kp 1.5, Ki 0.5', ControllerParams(kp=(1.5,) * 3, ki=(0.5,) * 3))):
+            run = run_scenario(Scenario(robot, (-2.5, -2.6, 0.0), [(3.0, 0.5, 0.0)], world=world,
+                                        nav=nav_config(robot, 'improved'), params=params))
+            mean, worst = run.path_tracking_error()
+            thesis = 'about 0.03 (PI)' if 'PI' in label else 'not satisfactory (Fig. 6.15)'
+            print('| %s | %s | %s | %.1f | %.3f / %.3f | %s |'
+                  % (robot_name, label, run.reached, run.time_to_goal_s, mean, worst, thesis))
+
+
+def plot_runs(path, world, runs, legend):
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    os.makedirs(PLOTS, exist_ok=True)
+    x0, x1, y0, y1 = world.truth.extent()
+    fig, ax = plt.subplots(figsize=(8, 5.5))
+    ax.imshow(world.occupied, origin='lower', extent=(x0, x1, y0, y1), cmap='Greys', alpha=0.6)
+    static = world.static_map.data >= 65
+    ax.contour(static, levels=[0.5], origin='lower', extent=world.static_map.extent(), colors='k', linewidths=0.5)
+    for label, run in runs:
+        ax.plot(run.pose[:, 0], run.pose[:, 1], label='%s %s' % (legend, label))
+    ax.plot(*world.start[:2], 'go')
+    ax.plot(*world.goal[:2], 'r*', markersize=12)
+    ax.set_aspect('equal')
+    ax.set_xlabel('x [m]')
+    ax.set_ylabel('y [m]')
+    ax.legend(loc='upper left', fontsize=8)
+    ax.set_title(os.path.splitext(os.path.basename(path))[0].replace('_', ' '))
+    fig.tight_layout()
+    fig.savefig(path, dpi=80)
+    plt.close(fig)
+
+
+def main():
+    print(header('Thesis experiments (headless simulator)'))
+    steps()
+    waypoints()
+    lookahead()
+    obstacles()
+    path_following()
+    print('\nPlots: bench/plots/lookahead.png, bench/plots/obstacles_*.png')
+
+
+if __name__ == '__main__':
+    main()
