@@ -3,8 +3,10 @@
   <arg name="robot" default="omni" doc="omni | mecanum: initial gains from cfg/robots/NAME.yaml"/>
   <arg name="kp" default="" doc="override Kp on x, y and theta; empty = the robot YAML's"/>
   <arg name="pose_topic" default="pose" doc="PoseStamped pose source (mocap)"/>
+  <arg name="waypoint_clicks" default="true" doc="RViz Publish Point appends waypoints"/>
   <node pkg="omni_nav" type="pid_controller" name="pid_controller" output="screen">
     <param name="robot" value="$(arg robot)"/>
+    <param name="clicked_point_waypoints" value="$(arg waypoint_clicks)"/>
     <remap from="pose" to="$(arg pose_topic)"/>
     <param if="$(eval kp != '')" name="kp_x" value="$(arg kp)"/>
     <param if="$(eval kp != '')" name="kp_y" value="$(arg kp)"/>

@@ -14,6 +14,7 @@
   <arg name="latency" default="0.0" doc="delay of pose and scan [s]"/>
   <arg name="rviz" default="false" doc="open RViz with rviz/omni_nav.rviz"/>
   <arg name="kp" default="" doc="override Kp on x, y and theta; empty = the robot YAML's"/>
+  <arg name="waypoint_clicks" default="true" doc="RViz Publish Point appends waypoints"/>
   <arg name="hardware" default="none" doc="none | emulated: the real vesc_driver against emulated VESCs on ptys"/>
   <arg name="vesc_dir" default="/tmp/omni_nav_vesc" doc="emulated: folder of the pty links"/>
   <arg name="navigation" default="true" doc="start the navigation layer (planner, horizon, costmap, VFH)"/>
@@ -48,6 +49,7 @@
   <include file="$(find omni_nav)/launch/controller.launch">
     <arg name="robot" value="$(arg robot)"/>
     <arg name="kp" value="$(arg kp)"/>
+    <arg name="waypoint_clicks" value="$(arg waypoint_clicks)"/>
   </include>
 
   <include if="$(arg navigation)" file="$(find omni_nav)/launch/navigation.launch">

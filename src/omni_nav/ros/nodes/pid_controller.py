@@ -10,25 +10,31 @@ No pose for ``~pose_timeout`` (50 ms) -> zero velocity until poses return.
 | ~rate | 100.0 | control timer [Hz] |
 | ~pose_timeout | 0.05 | stop when the newest pose is older than this [s] |
 | ~frame_id | map | frame of poses and set-points (empty set-point frame = this) |
+| ~clicked_point_waypoints | true | RViz "Publish Point" appends a waypoint (the thesis's joystick) |
+| ~trajectory_length | 600 | poses kept in ``~trajectory`` (sampled at 5 Hz) |
 | kp_x ... switch_distance_m | cfg/PositionController.cfg | dynamic_reconfigure, see README |
 
 Topics: subscribes ``setpoint`` (PoseStamped), ``waypoints`` (nav_msgs/Path),
-``pose`` (PoseStamped) and ``odom`` (Odometry), whichever publishes;
+``/clicked_point`` (PointStamped), ``pose`` (PoseStamped) and ``odom``
+(Odometry), whichever publishes; publishes ``footprint`` (PolygonStamped in
+base_link, 5 Hz) and ``~trajectory`` (Path, the pose history);
 publishes ``cmd_vel`` (Twist, base_link), ``~status`` (std_msgs/String,
 latched: idle, moving, reached, stale_pose) and ``~target`` (PoseStamped,
 latched: the waypoint being approached, whenever it changes).
 """
+import collections
+import math
 import threading
 
 import rospy
 from dynamic_reconfigure.server import Server
-from geometry_msgs.msg import PoseStamped
+from geometry_msgs.msg import Point32, PointStamped, PolygonStamped, PoseStamped
 from nav_msgs.msg import Odometry, Path
 from std_msgs.msg import String
 
 from omni_nav.cfg import PositionControllerConfig
 from omni_nav.core.geometry import Pose2D
-from omni_nav.core.position_controller import ControllerParams, PositionController
+from omni_nav.core.position_controller import MOVING, ControllerParams, PositionController
 from omni_nav.core.robot import load_robot
 from omni_nav.ros import conversions as conv
 from omni_nav.ros.params import get_float, run_node
@@ -85,8 +91,18 @@ class PidControllerNode:
         rospy.Subscriber('odom', Odometry, self.on_pose, queue_size=1)
         rospy.Subscriber('setpoint', PoseStamped, self.on_setpoint, queue_size=1)
         rospy.Subscriber('waypoints', Path, self.on_waypoints, queue_size=1)
+        self.footprint = PolygonStamped()
+        self.footprint.header.frame_id = rospy.get_param('~base_frame', 'base_link')
+        self.footprint.polygon.points = [Point32(x, y, 0.0) for x, y in robot.footprint]
+        self.footprint_pub = rospy.Publisher('footprint', PolygonStamped, queue_size=1, latch=True)
+        self.footprint_pub.publish(self.footprint)
+        self.trajectory = collections.deque(maxlen=int(rospy.get_param('~trajectory_length', 600)))
+        self.trajectory_pub = rospy.Publisher('~trajectory', Path, queue_size=1)
+        if rospy.get_param('~clicked_point_waypoints', True):
+            rospy.Subscriber('/clicked_point', PointStamped, self.on_clicked_point, queue_size=10)
         self.publish_status(self.controller.status)
         self.timer = rospy.Timer(rospy.Duration(1.0 / rate), self.on_timer)
+        rospy.Timer(rospy.Duration(0.2), self.on_trajectory_timer)
 
     def on_reconfigure(self, config, _level):
         try:
@@ -130,6 +146,32 @@ class PidControllerNode:
 
     def on_waypoints(self, msg):
         self.set_targets(msg.header.frame_id, conv.poses_from_path(msg), 'waypoints')
+
+    def on_clicked_point(self, msg):
+        """Append a waypoint at the clicked point, keeping the last waypoint's heading."""
+        if not self.frame_ok(msg.header.frame_id, 'clicked point'):
+            return
+        with self.lock:
+            pose = self.pose
+        if not (math.isfinite(msg.point.x) and math.isfinite(msg.point.y)):
+            return
+        current = list(self.controller.waypoints[self.controller.index:]) \
+            if self.controller.status == MOVING else []
+        heading = current[-1].theta if current else (pose.theta if pose is not None else 0.0)
+        self.controller.set_waypoints(current + [Pose2D(msg.point.x, msg.point.y, heading)])
+        rospy.loginfo('pid_controller: waypoint (%.2f, %.2f) appended, %d to go', msg.point.x, msg.point.y,
+                      len(current) + 1)
+
+    def on_trajectory_timer(self, _event):
+        self.footprint.header.stamp = rospy.Time.now()
+        self.footprint_pub.publish(self.footprint)
+        with self.lock:
+            pose = self.pose
+        if pose is None or (self.trajectory and self.trajectory[-1] == pose):
+            return
+        self.trajectory.append(pose)
+        if self.trajectory_pub.get_num_connections() > 0:
+            self.trajectory_pub.publish(conv.path_msg(list(self.trajectory), self.frame_id, rospy.Time.now()))
 
     def publish_status(self, status):
         if status != self.status:

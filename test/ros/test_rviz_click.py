@@ -1,0 +1,139 @@
+#!/usr/bin/env python3
+"""rostest end to end: a real RViz under Xvfb, a real "2D Nav Goal" click-drag with xdotool.
+
+The test starts Xvfb and RViz (software OpenGL) itself, calibrates the view
+by clicking two points with the Publish Point tool (their /clicked_point
+gives the pixel -> map transform), then click-drags the 2D Nav Goal tool at
+a chosen map position and heading, and checks that the simulated robot gets
+there.  A screenshot is saved as a test artefact (~screenshot).  Without an
+X server it is skipped with the reason, never passed.
+"""
+import math
+import os
+import shutil
+import subprocess
+import time
+import unittest
+
+import rospy
+import rostest
+from geometry_msgs.msg import PointStamped, PoseStamped
+from nav_msgs.msg import Odometry
+
+from omni_nav.ros import conversions as conv
+from omni_nav.ros.waiting import wait_for_clock, wait_until
+
+DISPLAY = ':87'
+TARGET = (1.6, -0.6, 0.8)          # map x, y and heading of the click
+
+
+def xdo(*args):
+    out = subprocess.run(['xdotool'] + [str(a) for a in args], env=dict(os.environ, DISPLAY=DISPLAY),
+                         capture_output=True, text=True, timeout=30, check=True)
+    return out.stdout
+
+
+class RvizClick(unittest.TestCase):
+    def setUp(self):
+        self.procs = []
+        for tool in ('Xvfb', 'xdotool', 'rviz'):
+            if shutil.which(tool) is None:
+                self.skipTest('%s is not installed' % tool)
+        xvfb = subprocess.Popen(['Xvfb', DISPLAY, '-screen', '0', '1280x800x24', '-nolisten', 'tcp'],
+                                stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
+        self.procs.append(xvfb)
+        socket = '/tmp/.X11-unix/X%s' % DISPLAY[1:]
+        end = time.monotonic() + 10.0
+        while not os.path.exists(socket) and xvfb.poll() is None and time.monotonic() < end:
+            time.sleep(0.05)
+        if not os.path.exists(socket):
+            err = xvfb.stderr.read().decode(errors='replace')[-300:] if xvfb.poll() is not None else 'timeout'
+            self.skipTest('cannot start Xvfb on %s: %s' % (DISPLAY, err))
+        env = dict(os.environ, DISPLAY=DISPLAY, LIBGL_ALWAYS_SOFTWARE='1')
+        config = rospy.get_param('~rviz_config')
+        self.procs.append(subprocess.Popen(['rviz', '-d', config], env=env, stdout=subprocess.DEVNULL,
+                                           stderr=subprocess.DEVNULL))
+        self.clicked = []
+        self.goals = []
+        self.truth = None
+        rospy.Subscriber('/clicked_point', PointStamped, self.clicked.append)
+        rospy.Subscriber('/move_base_simple/goal', PoseStamped, self.goals.append)
+        rospy.Subscriber('simulator/ground_truth', Odometry,
+                         lambda m: setattr(self, 'truth', conv.pose2d_from_msg(m)[1]))
+
+    def tearDown(self):
+        for proc in reversed(self.procs):
+            proc.terminate()
+            try:
+                proc.wait(10)
+            except subprocess.TimeoutExpired:
+                proc.kill()
+
+    def window(self):
+        end = time.monotonic() + 60.0
+        while time.monotonic() < end:
+            try:
+                wid = xdo('search', '--onlyvisible', '--name', 'RViz').split()
+            except subprocess.CalledProcessError:
+                wid = []
+            if wid:
+                geometry = dict(line.split('=') for line in xdo('getwindowgeometry', '--shell', wid[-1]).split())
+                return wid[-1], {k: int(v) for k, v in geometry.items() if k != 'SCREEN'}
+            time.sleep(0.5)
+        self.fail('RViz window did not appear')
+
+    def click_point(self, wid, px, py):
+        n = len(self.clicked)
+        xdo('windowfocus', '--sync', wid)
+        xdo('key', '--window', wid, 'c')
+        xdo('mousemove', px, py, 'click', 1)
+        if not wait_until(lambda: len(self.clicked) > n, 5.0):
+            return None
+        p = self.clicked[-1].point
+        return p.x, p.y
+
+    def test_nav_goal_click_drives_the_robot(self):
+        self.assertTrue(wait_for_clock())
+        wid, g = self.window()
+        time.sleep(8.0)                      # let RViz load the displays
+        # Two reference clicks in the render area (right of the Displays panel).
+        ax, ay = g['X'] + int(g['WIDTH'] * 0.55), g['Y'] + int(g['HEIGHT'] * 0.45)
+        bx, by = ax + 200, ay + 150
+        a = b = None
+        for _ in range(5):
+            a = self.click_point(wid, ax, ay)
+            b = self.click_point(wid, bx, by)
+            if a and b:
+                break
+            time.sleep(2.0)
+        self.assertTrue(a and b, 'Publish Point clicks gave no /clicked_point')
+        sx, sy = (b[0] - a[0]) / (bx - ax), (b[1] - a[1]) / (by - ay)      # metres per pixel
+        self.assertGreater(sx, 0)
+        self.assertLess(sy, 0)                                              # screen y points down
+        px = int(round(ax + (TARGET[0] - a[0]) / sx))
+        py = int(round(ay + (TARGET[1] - a[1]) / sy))
+        qx = int(round(px + 60 * math.cos(TARGET[2])))
+        qy = int(round(py - 60 * math.sin(TARGET[2])))
+        xdo('windowfocus', '--sync', wid)
+        xdo('key', '--window', wid, 'g')
+        xdo('mousemove', px, py, 'mousedown', 1)
+        for k in range(1, 11):
+            xdo('mousemove', px + (qx - px) * k // 10, py + (qy - py) * k // 10)
+        xdo('mouseup', 1)
+        self.assertTrue(wait_until(lambda: self.goals, 10.0), 'no goal from the 2D Nav Goal tool')
+        goal = conv.pose2d_from_msg(self.goals[-1])[1]
+        self.assertLess(math.hypot(goal.x - TARGET[0], goal.y - TARGET[1]), 0.1, goal)
+        self.assertLess(abs(math.remainder(goal.theta - TARGET[2], 2 * math.pi)), 0.1, goal)
+        reached = wait_until(lambda: self.truth is not None and math.hypot(self.truth.x - goal.x,
+                                                                           self.truth.y - goal.y) < 0.1
+                             and abs(math.remainder(self.truth.theta - goal.theta, 2 * math.pi)) < 0.1, 60.0)
+        shot = rospy.get_param('~screenshot', '')
+        if shot and shutil.which('import'):
+            subprocess.run(['import', '-window', 'root', shot], env=dict(os.environ, DISPLAY=DISPLAY),
+                           timeout=30, check=False)
+        self.assertTrue(reached, 'robot at %r, goal %r' % (self.truth, goal))
+
+
+if __name__ == '__main__':
+    rospy.init_node('test_rviz_click')
+    rostest.rosrun('omni_nav', 'rviz_click', RvizClick)
