@@ -31,6 +31,7 @@ MAPS = os.path.join(os.path.dirname(__file__), '..', 'maps')
 
 def movingai(full):
     base = os.path.join(shared_dir(), 'benchmarks', 'movingai')
+    search(np.ones((4, 4)), (0, 0), (3, 3))          # compile (or load the numba cache) first
     rows = []
     for folder in sorted(os.listdir(os.path.join(base, 'scen'))):
         for name in sorted(os.listdir(os.path.join(base, 'scen', folder))):

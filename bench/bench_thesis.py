@@ -60,9 +60,10 @@ def waypoints():
 
 def lookahead():
     robot = load_robot('omni')
-    world = load_world(os.path.join(MAPS, 'world_s_shape.yaml'))
-    print('\n### Look-ahead distance (Figs. 6.5-6.7): omni robot, S-shape world, improved stack\n')
-    print('| L [m] | mode | reached | time [s] | mean / max distance from the first plan [m] | collisions |')
+    world = load_world(os.path.join(MAPS, 'world_course.yaml'))
+    print('\n### Look-ahead distance (Figs. 6.5-6.7): omni robot, the S-shape course (walls mapped), '
+          'improved stack, Kp 2\n')
+    print('| L [m] | mode | reached | time [s] | mean / max distance from the plan [m] | collisions |')
     print('|---|---|---|---|---|---|')
     curves = []
     for mode in ('continuous', 'stepwise'):
@@ -99,20 +100,24 @@ def obstacles():
 
 
 def path_following():
-    world = load_world(os.path.join(MAPS, 'world_arena.yaml'))
-    print('\n### Path following with VFH on (Figs. 6.15-6.16), obstacle-free course\n')
-    print('| robot | controller | reached | time [s] | mean / max distance from the path [m] | thesis |')
-    print('|---|---|---|---|---|---|')
-    for robot_name in ('omni', 'mecanum'):
-        robot = load_robot(robot_name)
-        for label, params in (('P, Kp 2', ControllerParams(kp=(2.0,) * 3)),
-                              ('PI, Kp 1.5, Ki 0.5', ControllerParams(kp=(1.5,) * 3, ki=(0.5,) * 3))):
-            run = run_scenario(Scenario(robot, (-2.5, -2.6, 0.0), [(3.0, 0.5, 0.0)], world=world,
-                                        nav=nav_config(robot, 'improved'), params=params))
-            mean, worst = run.path_tracking_error()
-            thesis = 'about 0.03 (PI)' if 'PI' in label else 'not satisfactory (Fig. 6.15)'
-            print('| %s | %s | %s | %.1f | %.3f / %.3f | %s |'
-                  % (robot_name, label, run.reached, run.time_to_goal_s, mean, worst, thesis))
+    print('\n### Path following with VFH on (Figs. 6.15-6.16), no unmapped obstacles\n')
+    print('Straight: the empty arena; course: the S-shape walls in the map (a path with bends).\n')
+    print('| course | robot | controller | reached | time [s] | mean / max distance from the path [m] | thesis |')
+    print('|---|---|---|---|---|---|---|')
+    courses = (('straight', 'world_arena.yaml', (-2.5, -2.6, 0.0), (3.0, 0.5, 0.0)),
+               ('course', 'world_course.yaml', None, None))
+    for course, world_file, start, goal in courses:
+        world = load_world(os.path.join(MAPS, world_file))
+        for robot_name in ('omni', 'mecanum'):
+            robot = load_robot(robot_name)
+            for label, params in (('P, Kp 2', ControllerParams(kp=(2.0,) * 3)),
+                                  ('PI, Kp 1.5, Ki 0.5', ControllerParams(kp=(1.5,) * 3, ki=(0.5,) * 3))):
+                run = run_scenario(Scenario(robot, start or world.start, [goal or world.goal], world=world,
+                                            nav=nav_config(robot, 'improved'), params=params, timeout_s=60.0))
+                mean, worst = run.path_tracking_error()
+                thesis = 'about 0.03 (PI)' if 'PI' in label else 'not satisfactory (Fig. 6.15)'
+                print('| %s | %s | %s | %s | %.1f | %.3f / %.3f | %s |'
+                      % (course, robot_name, label, run.reached, run.time_to_goal_s, mean, worst, thesis))
 
 
 def plot_runs(path, world, runs, legend):

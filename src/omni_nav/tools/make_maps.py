@@ -34,14 +34,22 @@ WORLDS = {
 }
 
 
-def arena_image():
-    """PGM pixels (row 0 at the top): 254 free, 0 wall."""
+# Mapped walls of the path-following course: the S-shape, known in advance.
+COURSE_WALLS = [((-0.6, -1.9), (0.1, 3.0)), ((1.4, -0.1), (0.1, 3.0))]
+
+
+def arena_image(walls=()):
+    """PGM pixels (row 0 at the top): 254 free, 0 wall; ``walls`` as ((cx, cy), (w, h)) rectangles."""
     x0, x1, y0, y1 = ARENA
     w, h = int(round((x1 - x0) / RESOLUTION)), int(round((y1 - y0) / RESOLUTION))
     img = np.full((h, w), 254, dtype=np.uint8)
     t = int(round(WALL_M / RESOLUTION))
     img[:t, :] = img[-t:, :] = 0
     img[:, :t] = img[:, -t:] = 0
+    for (cx, cy), (ww, hh) in walls:
+        c0, c1 = int(round((cx - ww / 2 - x0) / RESOLUTION)), int(round((cx + ww / 2 - x0) / RESOLUTION))
+        r0, r1 = int(round((y1 - cy - hh / 2) / RESOLUTION)), int(round((y1 - cy + hh / 2) / RESOLUTION))
+        img[max(r0, 0):r1, max(c0, 0):c1] = 0
     return img
 
 
@@ -51,13 +59,21 @@ def write_pgm(path, img):
         out.write(img.tobytes())
 
 
+def write_map(folder, name, walls=()):
+    write_pgm(os.path.join(folder, name + '.pgm'), arena_image(walls))
+    with open(os.path.join(folder, name + '.yaml'), 'w') as out:
+        out.write('image: %s.pgm\nresolution: %.3f\norigin: [%.1f, %.1f, 0.0]\n'
+                  'negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n'
+                  % (name, RESOLUTION, ARENA[0], ARENA[2]))
+
+
 def main(folder):
     os.makedirs(folder, exist_ok=True)
-    write_pgm(os.path.join(folder, 'arena.pgm'), arena_image())
-    with open(os.path.join(folder, 'arena.yaml'), 'w') as out:
-        out.write('image: arena.pgm\nresolution: %.3f\norigin: [%.1f, %.1f, 0.0]\n'
-                  'negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\nmode: trinary\n'
-                  % (RESOLUTION, ARENA[0], ARENA[2]))
+    write_map(folder, 'arena')
+    write_map(folder, 'course', COURSE_WALLS)
+    with open(os.path.join(folder, 'world_course.yaml'), 'w') as out:
+        out.write('# The S-shape walls in the map: a path-following course with bends (Figs. 6.5, 6.16).\n'
+                  'map: course.yaml\nstart: [-2.2, -2.0, 0.0]\ngoal: [3.2, -0.5, 0.0]\nobstacles: []\n')
     for name, (doc, obstacles, start, goal) in WORLDS.items():
         lines = ['# %s' % doc, 'map: arena.yaml', 'start: %s' % list(start), 'goal: %s' % list(goal),
                  'obstacles:' + ('' if obstacles else ' []')]
