@@ -150,15 +150,20 @@ def image_to_occupancy(img, negate=False, occupied_thresh=0.65, free_thresh=0.19
 REQUIRED_KEYS = ('image', 'resolution', 'origin', 'occupied_thresh', 'free_thresh', 'negate')
 
 
-def load_map_yaml(path):
-    """Load a map_server YAML (and its image) into (GridMap, metadata dict)."""
+def read_yaml(path, kind='map file', error=MapLoadError):
+    """Parse a YAML file; ``error`` (naming the file and the problem) when it cannot."""
     try:
         with open(path) as stream:
-            meta = yaml.safe_load(stream)
+            return yaml.safe_load(stream)
     except OSError as err:
-        raise MapLoadError('cannot read map file %s: %s' % (path, err.strerror)) from None
+        raise error('cannot read %s %s: %s' % (kind, path, err.strerror)) from None
     except yaml.YAMLError as err:
-        raise MapLoadError('map file %s is not valid YAML: %s' % (path, err)) from None
+        raise error('%s %s is not valid YAML: %s' % (kind, path, err)) from None
+
+
+def load_map_yaml(path):
+    """Load a map_server YAML (and its image) into (GridMap, metadata dict)."""
+    meta = read_yaml(path)
     if not isinstance(meta, dict):
         raise MapLoadError('map file %s must hold a YAML mapping' % path)
     missing = [k for k in REQUIRED_KEYS if k not in meta]

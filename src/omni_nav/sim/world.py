@@ -11,10 +11,9 @@ import os
 from dataclasses import dataclass, field
 
 import numpy as np
-import yaml
 from scipy import ndimage
 
-from omni_nav.core.grid_map import GridMap, MapLoadError, load_map_yaml
+from omni_nav.core.grid_map import GridMap, MapLoadError, load_map_yaml, read_yaml
 
 
 class WorldError(ValueError):
@@ -159,11 +158,7 @@ def footprint_clearance(world, footprint, pose):
 
 def load_world(path, sim_resolution=None):
     """Load a world YAML: ``map`` (map_server YAML, relative path), ``obstacles``."""
-    try:
-        with open(path) as stream:
-            spec = yaml.safe_load(stream) or {}
-    except OSError as err:
-        raise WorldError('cannot read world file %s: %s' % (path, err.strerror)) from None
+    spec = read_yaml(path, 'world file', WorldError) or {}
     if 'map' not in spec:
         raise WorldError('world file %s lacks key: map' % path)
     map_path = os.path.join(os.path.dirname(os.path.abspath(path)), spec['map'])

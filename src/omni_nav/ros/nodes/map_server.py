@@ -13,23 +13,16 @@ import os
 import sys
 
 import rospy
-import yaml
 from nav_msgs.msg import MapMetaData, OccupancyGrid
 from nav_msgs.srv import GetMap, GetMapResponse
 
-from omni_nav.core.grid_map import MapLoadError, load_map_yaml
+from omni_nav.core.grid_map import MapLoadError, load_map_yaml, read_yaml
 from omni_nav.ros import conversions as conv
 
 
 def resolve_map_file(path):
     """A world YAML names its map; a map YAML is returned as it is."""
-    try:
-        with open(path) as stream:
-            spec = yaml.safe_load(stream)
-    except OSError as err:
-        raise MapLoadError('cannot read map file %s: %s' % (path, err.strerror)) from None
-    except yaml.YAMLError as err:
-        raise MapLoadError('map file %s is not valid YAML: %s' % (path, err)) from None
+    spec = read_yaml(path)
     if isinstance(spec, dict) and 'map' in spec and 'image' not in spec:
         return os.path.join(os.path.dirname(os.path.abspath(path)), spec['map'])
     return path
