@@ -22,6 +22,7 @@ catkin_install_python(PROGRAMS
   scripts/map_server
   scripts/mocap_tf
   scripts/pid_controller
+  scripts/run_scenarios
   scripts/simulator
   scripts/spatial_horizon
   scripts/step_report

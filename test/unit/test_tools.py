@@ -143,3 +143,20 @@ def test_step_report_without_setpoints_exit_2(tmp_path, capsys):
     write_csv(path, np.linspace(0, 1, 10), pose=np.zeros((10, 3)))
     assert step_report.main([path]) == 2
     assert 'no setpoint samples' in capsys.readouterr().err
+
+
+def test_run_scenarios_cli(tmp_path, capsys):
+    from omni_nav.tools import run_scenarios
+    path = tmp_path / 'scen.yaml'
+    path.write_text('defaults: {kp: 2.0, timeout: 30.0}\nscenarios:\n'
+                    '  - {name: step, robot: omni, world: arena, stack: none, start: [0, -1, 0], goal: [1, -1, 0]}\n'
+                    '  - {name: obstacle, robot: mecanum, world: single_obstacle, stack: improved}\n')
+    assert run_scenarios.main([str(path)]) == 0
+    captured = capsys.readouterr()
+    assert captured.out.count('| yes |') == 2
+    assert '[2/2] obstacle: success' in captured.err
+    path.write_text('scenarios: []\n')
+    assert run_scenarios.main([str(path)]) == 2
+    path.write_text('scenarios:\n  - {name: bad, robot: tricycle}\n')
+    assert run_scenarios.main([str(path)]) == 2
+    assert 'tricycle' in capsys.readouterr().err

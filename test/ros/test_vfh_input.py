@@ -1,0 +1,70 @@
+#!/usr/bin/env python3
+"""rostest of the vfh node alone: stale or foreign costmaps make it hold, good data recovers."""
+import math
+import unittest
+
+import numpy as np
+import rospy
+import rostest
+from geometry_msgs.msg import PoseStamped
+from nav_msgs.msg import OccupancyGrid
+from std_msgs.msg import String
+
+from omni_nav.core.grid_map import GridMap
+from omni_nav.ros import conversions as conv
+from omni_nav.ros.waiting import wait_until
+
+POSE = (0.0, 0.0, 0.0)
+SUBGOAL = (1.0, 0.5, 0.3)
+
+
+class VfhInput(unittest.TestCase):
+    def setUp(self):
+        self.status = None
+        self.setpoints = []
+        self.costmap_frame = 'map'
+        self.send_costmap = True
+        rospy.Subscriber('vfh/status', String, lambda m: setattr(self, 'status', m.data))
+        rospy.Subscriber('setpoint', PoseStamped, lambda m: self.setpoints.append(conv.pose2d_from_msg(m)[1]))
+        self.pose_pub = rospy.Publisher('pose', PoseStamped, queue_size=1)
+        self.subgoal_pub = rospy.Publisher('subgoal', PoseStamped, queue_size=1)
+        self.costmap_pub = rospy.Publisher('local_costmap', OccupancyGrid, queue_size=1)
+        self.grid = GridMap(np.zeros((120, 120), dtype=np.int8), 0.05, (-3.0, -3.0, 0.0))
+        self.timers = [rospy.Timer(rospy.Duration(0.02), self.tick_pose),
+                       rospy.Timer(rospy.Duration(0.2), self.tick_costmap)]
+
+    def tearDown(self):
+        for timer in self.timers:
+            timer.shutdown()
+
+    def tick_pose(self, _event):
+        now = rospy.Time.now()
+        self.pose_pub.publish(conv.pose_stamped(POSE, 'map', now))
+        self.subgoal_pub.publish(conv.pose_stamped(SUBGOAL, 'map', now))
+
+    def tick_costmap(self, _event):
+        if self.send_costmap:
+            self.costmap_pub.publish(conv.occupancy_grid_msg(self.grid, self.costmap_frame, rospy.Time.now()))
+
+    def last_is(self, target):
+        return bool(self.setpoints) and math.dist(self.setpoints[-1][:2], target[:2]) < 1e-6
+
+    def test_hold_and_recover(self):
+        self.assertTrue(wait_until(lambda: self.status == 'clear' and self.last_is(SUBGOAL), 10.0), self.status)
+        self.send_costmap = False                      # the costmap goes stale
+        self.assertTrue(wait_until(lambda: self.status == 'hold' and self.last_is(POSE), 3.0), self.status)
+        self.send_costmap = True
+        self.assertTrue(wait_until(lambda: self.status == 'clear' and self.last_is(SUBGOAL), 3.0), self.status)
+        self.costmap_frame = 'odom'                    # a costmap in another frame is not used
+        self.assertTrue(wait_until(lambda: self.status == 'hold' and self.last_is(POSE), 3.0), self.status)
+        self.costmap_frame = 'map'
+        self.assertTrue(wait_until(lambda: self.status == 'clear', 3.0), self.status)
+        # An obstacle across the way: a detour, not the subgoal.
+        self.grid.data[50:75, 75:78] = 100
+        self.assertTrue(wait_until(lambda: self.status == 'detour', 3.0), self.status)
+        self.assertFalse(self.last_is(SUBGOAL))
+
+
+if __name__ == '__main__':
+    rospy.init_node('test_vfh_input')
+    rostest.rosrun('omni_nav', 'vfh_input', VfhInput)
