@@ -111,7 +111,9 @@ def path_following():
         for robot_name in ('omni', 'mecanum'):
             robot = load_robot(robot_name)
             for label, params in (('P, Kp 2', ControllerParams(kp=(2.0,) * 3)),
-                                  ('PI, Kp 1.5, Ki 0.5', ControllerParams(kp=(1.5,) * 3, ki=(0.5,) * 3))):
+                                  ('PI, Kp 1.5, Ki 0.5', ControllerParams(kp=(1.5,) * 3, ki=(0.5,) * 3)),
+                                  ('PI, Kp 1.5, Ki 0.5, integral zone 0.15',
+                                   ControllerParams(kp=(1.5,) * 3, ki=(0.5,) * 3, integral_zone_m=0.15))):
                 run = run_scenario(Scenario(robot, start or world.start, [goal or world.goal], world=world,
                                             nav=nav_config(robot, 'improved'), params=params, timeout_s=60.0))
                 mean, worst = run.path_tracking_error()

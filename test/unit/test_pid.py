@@ -90,3 +90,13 @@ def test_invalid_gains_are_refused(gains):
 def test_bad_dt_is_refused(dt):
     with pytest.raises(ValueError):
         PID(PIDGains(kp=1.0)).compute(1.0, dt)
+
+
+def test_integral_zone_stops_integration_far_from_the_setpoint():
+    pid = PID(PIDGains(kp=1.0, ki=1.0, integral_zone=0.1))
+    for _ in range(10):
+        pid.compute(1.0, 0.01)
+    assert pid.i_term == 0.0
+    for _ in range(10):
+        pid.compute(0.05, 0.01)
+    assert pid.i_term > 0.0

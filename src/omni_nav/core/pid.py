@@ -4,7 +4,9 @@
 - Derivative: Kd s / (1 + Kd/(Kp N) s) of eq. 5.9, discretised with Tustin.
 - Anti-windup: back-calculation (Astrom and Rundqwist), the integrator is
   driven by (u_sat - u) / Tt with Tt = sqrt(Ti * Td), or Ti when Td = 0,
-  where Ti = Kp / Ki and Td = Kd / Kp.
+  where Ti = Kp / Ki and Td = Kd / Kp.  Optionally (beyond the thesis) the
+  integrator only runs while |error| <= ``integral_zone``: a set-point that
+  moves ahead of the robot (continuous subgoals) does not wind it up.
 The caller supplies dt on every call; nothing here reads a clock.
 """
 import math
@@ -20,10 +22,11 @@ class PIDGains:
     kd: float = 0.0
     n_filter: float = 10.0
     output_limit: float = 0.0
+    integral_zone: float = 0.0       # integrate only while |error| <= this; 0 = always
 
     def validate(self):
         """Raise ValueError on a gain set the discrete PID cannot use."""
-        for name in ('kp', 'ki', 'kd', 'n_filter', 'output_limit'):
+        for name in ('kp', 'ki', 'kd', 'n_filter', 'output_limit', 'integral_zone'):
             value = getattr(self, name)
             if not math.isfinite(value):
                 raise ValueError('%s must be finite, got %r' % (name, value))
@@ -80,7 +83,7 @@ class PID:
         g = self.gains
         prev = error if self._prev_error is None else self._prev_error
         self.p_term = g.kp * error
-        if g.ki > 0:
+        if g.ki > 0 and (g.integral_zone <= 0 or abs(error) <= g.integral_zone):
             self.i_term += g.ki * dt * 0.5 * (error + prev)
         if g.kd > 0:
             tf = g.kd / (g.kp * g.n_filter)

@@ -37,6 +37,7 @@ class ControllerParams:
     ki: tuple = (0.0, 0.0, 0.0)
     kd: tuple = (0.0, 0.0, 0.0)
     n_filter: float = 10.0                 # derivative filter N (eq. 5.9)
+    integral_zone_m: float = 0.0           # integrate only within this error [m or rad]; 0 = always
     max_linear_m_s: float = 1.2            # output saturation, linear
     max_angular_rad_s: float = 1.2         # output saturation, angular
     error_saturation_m: float = 0.5        # Algorithm 5.1 e_max; 0 disables
@@ -58,7 +59,7 @@ class ControllerParams:
             value = getattr(self, name)
             if not (math.isfinite(value) and value > 0):
                 raise ValueError('%s must be a positive number, got %r' % (name, value))
-        for name in ('error_saturation_m', 'switch_distance_m'):
+        for name in ('error_saturation_m', 'switch_distance_m', 'integral_zone_m'):
             value = getattr(self, name)
             if not (math.isfinite(value) and value >= 0):
                 raise ValueError('%s must be >= 0, got %r' % (name, value))
@@ -76,7 +77,7 @@ class ControllerParams:
         """PID gains of axis 0 (x), 1 (y) or 2 (theta)."""
         limit = self.max_angular_rad_s if axis == 2 else self.max_linear_m_s
         return PIDGains(float(self.kp[axis]), float(self.ki[axis]), float(self.kd[axis]),
-                        float(self.n_filter), float(limit))
+                        float(self.n_filter), float(limit), float(self.integral_zone_m))
 
     def with_values(self, **changes):
         """A validated copy with ``changes`` applied."""

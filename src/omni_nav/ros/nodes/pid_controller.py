@@ -43,7 +43,7 @@ STALE = 'stale_pose'
 AXES = ('x', 'y', 'theta')
 
 
-SCALAR_KEYS = ('n_filter', 'max_linear_m_s', 'max_angular_rad_s', 'error_saturation_m',
+SCALAR_KEYS = ('n_filter', 'integral_zone_m', 'max_linear_m_s', 'max_angular_rad_s', 'error_saturation_m',
                'saturation_mode', 'xy_tolerance_m', 'yaw_tolerance_rad', 'navigation_mode',
                'switch_distance_m')
 
