@@ -14,6 +14,7 @@
     <node pkg="omni_nav" type="global_planner" name="global_planner" output="screen">
       <param name="robot" value="$(arg robot)"/>
       <param name="use_observed_obstacles" value="$(eval vfh == 'improved')"/>
+      <param name="plan_padding" value="$(eval 0.05 if vfh == 'improved' else 0.0)"/>
       <remap from="pose" to="$(arg pose_topic)"/>
     </node>
     <node pkg="omni_nav" type="local_costmap" name="local_costmap" output="screen">
@@ -43,7 +44,10 @@
     <param name="lookahead_m" value="$(arg lookahead)"/>
     <param name="mode" value="$(arg horizon_mode)"/>
     <param name="replan_on_blocked" value="$(eval vfh == 'improved')"/>
+    <param name="line_of_sight" value="$(eval vfh == 'improved')"/>
+    <param name="robot" value="$(arg robot)"/>
     <param if="$(eval planner == 'move_base')" name="make_plan_service" value="planner/move_base/make_plan"/>
+    <remap if="$(eval planner == 'move_base')" from="local_costmap" to="planner/move_base/local_costmap/costmap"/>
     <remap from="pose" to="$(arg pose_topic)"/>
   </node>
 

@@ -9,7 +9,8 @@ logged and published on ``~status``.
 | parameter | default | meaning |
 |---|---|---|
 | ~robot | omni | robot YAML: the footprint radii |
-| ~plan_radius | circumscribed | lethal zone around obstacles: inscribed or circumscribed radius |
+| ~plan_radius | inscribed | lethal zone around obstacles: inscribed or circumscribed radius ... |
+| ~plan_padding | 0.05 | ... plus this padding [m] (the VFH checks the real footprint) |
 | ~inflation_radius | max(0.55, plan radius + 0.1) | [m] costmap_2d inflation_radius |
 | ~cost_scaling_factor | 10.0 | costmap_2d inflation exponent |
 | ~use_astar | true | A* (true) or Dijkstra |
@@ -42,8 +43,9 @@ from omni_nav.ros.params import ParamError, get_choice, get_float, run_node
 
 def planner_params_from_ros(robot):
     """PlannerParams from the private parameters (robot radii as defaults)."""
-    radius_name = get_choice('plan_radius', 'circumscribed', ('inscribed', 'circumscribed'))
+    radius_name = get_choice('plan_radius', 'inscribed', ('inscribed', 'circumscribed'))
     radius = robot.circumscribed_radius_m if radius_name == 'circumscribed' else robot.inscribed_radius_m
+    radius += get_float('plan_padding', 0.05, minimum=0.0)
     try:
         return PlannerParams(
             use_astar=bool(rospy.get_param('~use_astar', True)),

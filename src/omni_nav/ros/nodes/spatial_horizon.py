@@ -17,10 +17,12 @@ is preempted by a new goal; a cancel holds the robot where it is.
 | ~plan_tolerance | 0.5 | GetPlan tolerance [m] |
 | ~goal_timeout | 0.0 | abort after this long [s], 0 = never |
 | ~pose_timeout | 0.5 | the pose is stale after [s] |
+| ~line_of_sight | true | pull a subgoal hidden behind an obstacle back along the path (needs ``local_costmap``) |
+| ~robot | omni | robot YAML: the footprint of the line-of-sight check |
 | ~frame_id | map | fixed frame |
 | lookahead_m ... max_replan_failures | cfg/SpatialHorizon.cfg | dynamic_reconfigure, see README |
 
-Topics: subscribes ``pose`` / ``odom``, ``/move_base_simple/goal``,
+Topics: subscribes ``pose`` / ``odom``, ``local_costmap``, ``/move_base_simple/goal``,
 ``pid_controller/status``, ``vfh/status``, ``global_planner/status``;
 publishes ``subgoal`` (PoseStamped), ``~global_plan`` (Path), ``~status``
 (String).  Action server ``move_base``.
@@ -33,13 +35,16 @@ from actionlib_msgs.msg import GoalID
 from dynamic_reconfigure.server import Server
 from geometry_msgs.msg import PoseStamped
 from move_base_msgs.msg import MoveBaseAction, MoveBaseActionGoal, MoveBaseFeedback, MoveBaseResult
-from nav_msgs.msg import Odometry, Path
+from nav_msgs.msg import OccupancyGrid, Odometry, Path
 from nav_msgs.srv import GetPlan, GetPlanRequest
 from std_msgs.msg import String
 
 from omni_nav.cfg import SpatialHorizonConfig
 from omni_nav.core.planner import path_length
+from omni_nav.core.robot import load_robot
 from omni_nav.core.spatial_horizon import HorizonParams, SpatialHorizon
+from omni_nav.core.vfh import LineOfSight
+from omni_nav.core.vfh import preset as vfh_preset
 from omni_nav.ros import conversions as conv
 from omni_nav.ros.frames import FrameError, FrameTransformer
 from omni_nav.ros.params import get_float, run_node
@@ -69,6 +74,10 @@ class SpatialHorizonNode:
         self.controller_status = None
         self.vfh_status = None
         self.planner_status = ''
+        self.los_params = vfh_preset('improved', load_robot(rospy.get_param('~robot', 'omni')))
+        self.costmap = None
+        if rospy.get_param('~line_of_sight', True):
+            rospy.Subscriber('local_costmap', OccupancyGrid, self.on_costmap, queue_size=1)
         self.reconfigure = Server(SpatialHorizonConfig, self.on_reconfigure)
         service = rospy.get_param('~make_plan_service', 'move_base/make_plan')
         self.make_plan = rospy.ServiceProxy(service, GetPlan)
@@ -106,6 +115,16 @@ class SpatialHorizonNode:
         frame, pose = conv.pose2d_from_msg(msg)
         if pose.is_finite() and frame.lstrip('/') in ('', self.frames.fixed_frame):
             self.pose, self.pose_time = pose, rospy.get_time()
+
+    def on_costmap(self, msg):
+        if msg.header.frame_id.lstrip('/') == self.frames.fixed_frame:
+            self.costmap = (conv.grid_from_msg(msg), rospy.get_time())
+
+    def line_of_sight(self):
+        """A LineOfSight on a fresh costmap (1 s), or None."""
+        if self.costmap is None or rospy.get_time() - self.costmap[1] > 1.0:
+            return None
+        return LineOfSight(self.costmap[0], self.los_params, self.pose.theta)
 
     def on_controller_status(self, msg):
         self.controller_status = msg.data
@@ -203,8 +222,9 @@ class SpatialHorizonNode:
             if self.goal_timeout > 0 and now - start_time > self.goal_timeout:
                 raise GoalAborted('goal not reached within %.0f s' % self.goal_timeout)
             if self.pose_fresh():
+                los = self.line_of_sight()
                 with self.lock:
-                    subgoal = self.horizon.update(self.pose, now)
+                    subgoal = self.horizon.update(self.pose, now, los)
                     blocked = self.replan_on_blocked and self.vfh_status in ('detour', 'stuck')
                     reason = self.horizon.replan_reason(self.pose, now, blocked)
                 stamp = rospy.Time.now()
