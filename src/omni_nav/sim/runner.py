@@ -184,12 +184,13 @@ class _Stack:
         if self.horizon.points is None:
             if not self.make_plan(self.pose, now):
                 return
-        los = LineOfSight(self.costmap.grid(), self.nav.vfh, self.pose.theta) \
-            if self.nav.line_of_sight and self.have_costmap else None
+        grid = self.costmap.grid() if self.have_costmap else None
+        los = LineOfSight(grid, self.nav.vfh, self.pose.theta) \
+            if self.nav.line_of_sight and grid is not None else None
         subgoal = self.horizon.update(self.pose, now, los)
         result = None
         if self.nav.vfh.enabled and self.have_costmap:
-            result = self.vfh.filter(self.costmap.grid(), self.pose, subgoal)
+            result = self.vfh.filter(grid, self.pose, subgoal)
             self.stuck_events += result.status == STUCK
             setpoint = result.setpoint
         else:
@@ -197,8 +198,8 @@ class _Stack:
         blocked = self.nav.replan_on_obstacles and result is not None and result.status != CLEAR
         reason = self.horizon.replan_reason(self.pose, now, blocked)
         if reason is not None:
-            if self.nav.replan_on_obstacles and self.have_costmap:
-                self.planner.merge_local(self.costmap.grid())
+            if self.nav.replan_on_obstacles and grid is not None:
+                self.planner.merge_local(grid)
             self.make_plan(self.pose, now, reason)
             if self.failures >= self.nav.horizon.max_replan_failures:
                 self.controller.stop()
