@@ -174,7 +174,9 @@ def test_commander_streams_limits_and_stops(bus):
     assert all(p[0] == codec.COMM_SET_DUTY for p in payloads) and cmd.below_min_count == before + 1
     cmd.set_twist((0.02, 0.0, 0.0), now=1.5)
     cmd.tick(now=1.51)
-    assert wait_for(lambda: all(m.mode == 'rpm' for m in models))
+    # Wait until the duty commands (not the earlier SET_RPM ones) have arrived.
+    assert wait_for(lambda: all(m.mode == 'rpm' and abs(m.target - w) <= 0.02 * abs(w) + 1.0
+                                for m, w in zip(models, slow)))
     clock.t += 1.0
     for m, want in zip(models, slow):
         m.advance()
