@@ -5,8 +5,9 @@ Protocol (shared/benchmarks/barn/README.md): start 2.175 m before the field,
 goal 10 m on; success = within 1 m of the goal, no collision, under 100 s;
 score = success x OT / clip(T, 2 OT, 8 OT), OT = reference length / 2 m/s.
 Variants: the thesis VFH, each improvement on its own, and all together.
-Quick: every 5th world, thesis and all improvements; ``--full``: all 50
-worlds and every variant.  Runs in parallel on the machine's cores.
+The single improvements run on every 5th world; the thesis VFH and the
+improved stack on the same subset (quick) or on all 50 worlds (``--full``).
+Runs in parallel on the machine's cores.
 """
 import multiprocessing
 import sys
@@ -70,12 +71,13 @@ def summarise(rows):
 
 def main():
     full = '--full' in sys.argv
-    indices = barn_indices(shared_dir() + '/benchmarks/barn')
-    if not full:
-        indices = indices[::5]
-    variants = ['thesis', '+footprint', '+hysteresis', '+replanning', 'improved'] if full \
-        else ['thesis', 'improved']
-    jobs = [(i, v) for v in variants for i in indices]
+    every = barn_indices(shared_dir() + '/benchmarks/barn')
+    subset = every[::5]
+    indices = every if full else subset
+    # The thesis VFH and all improvements on every world; each single improvement on the subset.
+    variants = ['thesis', '+footprint', '+hysteresis', '+replanning', 'improved']
+    jobs = [(i, v) for v in ('thesis', 'improved') for i in indices] + \
+        [(i, v) for v in variants[1:4] for i in subset]
     rows = []
     with multiprocessing.Pool() as pool:
         for k, row in enumerate(pool.imap_unordered(run_one, jobs), 1):
@@ -84,8 +86,10 @@ def main():
                 k, len(jobs), row['index'], row['variant'],
                 'success' if row['success'] else 'collision' if row['collision'] else 'time-out',
                 row['wall'], row['sim']), file=sys.stderr, flush=True)
-    print(header('BARN navigation (%d worlds, mecanum robot, Kp 2)' % len(indices)))
-    print('Headless runner; time-outs include runs that stopped without reaching the goal.\n')
+    print(header('BARN navigation (mecanum robot, Kp 2)'))
+    print('Headless runner; time-outs include runs that stopped without reaching the goal. The thesis VFH and '
+          'the improved stack ran on %d worlds; each single improvement on the subset of %d (every 5th).\n'
+          % (len(indices), len(subset)))
     print('| variant | worlds | success [%] | collisions [%] | time-outs [%] | mean time [s] | mean score |')
     print('|---|---|---|---|---|---|---|')
     print('| DWA baseline (BARN challenge, Jackal) | 300 | %.1f | %.1f | %.1f | %.2f | %.4f |' % (
