@@ -76,6 +76,7 @@ class SpatialHorizonNode:
         self.planner_status = ''
         self.los_params = vfh_preset('improved', load_robot(rospy.get_param('~robot', 'omni')))
         self.costmap = None
+        self.los = (None, None)          # (costmap id, heading) -> LineOfSight, rebuilt only on change
         if rospy.get_param('~line_of_sight', True):
             rospy.Subscriber('local_costmap', OccupancyGrid, self.on_costmap, queue_size=1)
         self.reconfigure = Server(SpatialHorizonConfig, self.on_reconfigure)
@@ -124,7 +125,10 @@ class SpatialHorizonNode:
         """A LineOfSight on a fresh costmap (1 s), or None."""
         if self.costmap is None or rospy.get_time() - self.costmap[1] > 1.0:
             return None
-        return LineOfSight(self.costmap[0], self.los_params, self.pose.theta)
+        key = (id(self.costmap[0]), round(self.pose.theta, 2))
+        if self.los[0] != key:
+            self.los = (key, LineOfSight(self.costmap[0], self.los_params, self.pose.theta))
+        return self.los[1]
 
     def on_controller_status(self, msg):
         self.controller_status = msg.data
