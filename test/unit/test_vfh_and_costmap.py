@@ -9,8 +9,8 @@ from omni_nav.core import costmap as cm
 from omni_nav.core.grid_map import GridMap
 from omni_nav.core.local_costmap import LocalCostmap, LocalCostmapParams
 from omni_nav.core.raytrace import bresenham_line, bresenham_rays
-from omni_nav.core.vfh import (CLEAR, DETOUR, STUCK, VfhFilter, VfhParams, footprint_kernel, line_costs,
-                               line_costs_loop, scan_order)
+from omni_nav.core.footprint import footprint_kernel
+from omni_nav.core.vfh import CLEAR, DETOUR, STUCK, VfhFilter, VfhParams, line_costs, line_costs_loop, scan_order
 
 
 @pytest.mark.parametrize('end', [(7, 2), (2, 7), (-7, 2), (-2, -7), (7, -7), (0, 5), (-5, 0), (3, 3),
@@ -101,12 +101,12 @@ def test_hysteresis_keeps_a_direction_state_between_thresholds():
     vfh = VfhFilter(VfhParams(hysteresis=True, cost_threshold=50, cost_threshold_low=30))
     angles = np.array([-math.pi, -math.pi / 2, 0.0, math.pi / 2])
     vfh.set_params(vfh.params.with_values(n_directions=4))
-    assert vfh._admissible(np.array([60.0, 40.0, 20.0, 40.0]), angles, 50).tolist() == \
+    assert vfh._admissible(np.array([60.0, 40.0, 20.0, 40.0]), angles).tolist() == \
         [False, True, True, True]
     # 60 -> 40: stays blocked (between thresholds); 40 -> 20 frees; 20 -> 40 stays free.
-    assert vfh._admissible(np.array([40.0, 40.0, 40.0, 60.0]), angles, 50).tolist() == \
+    assert vfh._admissible(np.array([40.0, 40.0, 40.0, 60.0]), angles).tolist() == \
         [False, True, True, False]
-    assert vfh._admissible(np.array([20.0, 40.0, 40.0, 40.0]), angles, 50).tolist() == \
+    assert vfh._admissible(np.array([20.0, 40.0, 40.0, 40.0]), angles).tolist() == \
         [True, True, True, False]
 
 

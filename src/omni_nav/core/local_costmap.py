@@ -60,6 +60,7 @@ class LocalCostmap:
         self.known = np.zeros((self.rows, self.cols), dtype=bool)
         self.last_seen = np.zeros((self.rows, self.cols))
         self.costs = np.zeros((self.rows, self.cols), dtype=np.uint8)
+        self._grid = None
 
     def _roll_to(self, x, y):
         """Re-centre the window on (x, y), keeping what overlaps."""
@@ -112,11 +113,14 @@ class LocalCostmap:
         unknown = ~self.known if p.track_unknown else np.zeros_like(self.known)
         self.costs = cm.inflate(self.obstacle, unknown, res, p.inscribed_radius_m,
                                 p.inflation_radius_m, p.cost_scaling_factor)
+        self._grid = None
 
     def grid(self):
-        """The window as a GridMap of OccupancyGrid values."""
-        origin = self.origin or (0.0, 0.0)
-        return GridMap(cm.to_occupancy(self.costs), self.params.resolution, (origin[0], origin[1], 0.0))
+        """The window as a GridMap of OccupancyGrid values (the same object until the next update)."""
+        if self._grid is None:
+            origin = self.origin or (0.0, 0.0)
+            self._grid = GridMap(cm.to_occupancy(self.costs), self.params.resolution, (origin[0], origin[1], 0.0))
+        return self._grid
 
     def obstacle_points(self):
         """World (x, y) of the cell centres currently marked as obstacles."""

@@ -10,6 +10,12 @@ impassable.  The search is compiled A* (or Dijkstra) in ``grid_search``.
 Beyond GlobalPlanner, ``tolerance`` is honoured: a blocked or unreachable
 goal is replaced by the nearest reachable free cell within tolerance, and a
 failure says why (start blocked, goal blocked, disconnected, outside map).
+With a ``footprint`` the inflation starts from the footprint's configuration
+space at the start's heading (an omnidirectional robot keeps its heading
+while it translates) instead of the inscribed circle: the plan never leads
+through a gap the circle fits but the rectangle does not, and it keeps to
+the middle of the gaps the rectangle fits.  The improved VFH judges lines
+on the same configuration space.
 """
 import math
 from dataclasses import dataclass, replace
@@ -18,6 +24,7 @@ import numpy as np
 from scipy import ndimage
 
 from omni_nav.core import costmap as cm
+from omni_nav.core.footprint import footprint_kernel
 from omni_nav.core.grid_search import search
 from omni_nav.core.raytrace import bresenham_rays
 
@@ -47,6 +54,8 @@ class PlannerParams:
     orientation_mode: str = 'forward'
     start_escape_m: float = 0.5       # how far to look for free space around a blocked start
     smooth: bool = True               # any-angle shortcuts of the grid path (see shortcut_path)
+    footprint: tuple = ()             # polygon in base_link [m]; empty: inscribed circle only (GlobalPlanner)
+    footprint_padding_m: float = 0.05
 
     def validate(self):
         if self.neutral_cost <= 0 or self.cost_factor < 0:
@@ -57,6 +66,8 @@ class PlannerParams:
             raise ValueError('inflation_radius_m must be >= inscribed_radius_m')
         if self.orientation_mode not in ORIENTATION_MODES:
             raise ValueError('orientation_mode must be one of %s' % (ORIENTATION_MODES,))
+        if self.footprint and len(self.footprint) < 3 or self.footprint_padding_m < 0:
+            raise ValueError('footprint needs at least 3 points and footprint_padding_m >= 0')
         return self
 
     def with_values(self, **changes):
@@ -126,6 +137,7 @@ class GlobalPlanner:
         self.params = (params or PlannerParams()).validate()
         self.grid = None
         self.observed = None
+        self.heading = 0.0                # footprint heading of the configuration space [rad]
 
     def set_params(self, params):
         self.params = params.validate()
@@ -164,8 +176,15 @@ class GlobalPlanner:
         p = self.params
         values = self.grid.data
         lethal = (values >= 65) | self.observed
-        self.costs = cm.inflate(lethal, values < 0, self.grid.resolution, p.inscribed_radius_m,
-                                p.inflation_radius_m, p.cost_scaling_factor)
+        inscribed, inflation = p.inscribed_radius_m, p.inflation_radius_m
+        if p.footprint:
+            # Inflate the configuration space instead: costs fall off with the distance
+            # from where the footprint would touch, so paths keep to the middle of gaps.
+            kernel = footprint_kernel(p.footprint, self.heading, self.grid.resolution, p.footprint_padding_m)
+            lethal = ndimage.binary_dilation(lethal, structure=kernel) | lethal
+            inscribed, inflation = 0.0, inflation - inscribed
+        self.costs = cm.inflate(lethal, values < 0, self.grid.resolution, inscribed, inflation,
+                                p.cost_scaling_factor)
         mult = 1.0 + p.cost_factor * self.costs.astype(np.float64) / p.neutral_cost
         unknown = self.costs == cm.NO_INFORMATION
         mult[unknown] = 1.0 + p.cost_factor * 252.0 / p.neutral_cost if p.allow_unknown else -1.0
@@ -208,6 +227,10 @@ class GlobalPlanner:
         if not all(math.isfinite(v) for v in tuple(start[:2]) + tuple(goal[:3])):
             raise PlanningError('outside_map', 'start or goal is not finite')
         res = self.grid.resolution
+        heading = round(float(start[2]), 1) if len(start) > 2 and math.isfinite(start[2]) else 0.0
+        if self.params.footprint and heading != self.heading:
+            self.heading = heading
+            self._update_costs()
         s_cell = self._cell(start[0], start[1], 'start')
         g_cell = self._cell(goal[0], goal[1], 'goal')
         if self.multiplier[s_cell] < 0:

@@ -124,6 +124,13 @@ class PositionController:
         self.waypoints = []
         self.index = 0
         self.status = IDLE
+        self.speed_limit = math.inf
+
+    def set_speed_limit(self, limit):
+        """Cap the linear speed below ``max_linear_m_s`` (the VFH clearance limit); inf: none."""
+        if not limit > 0:
+            raise ValueError('speed limit must be > 0, got %r' % (limit,))
+        self.speed_limit = float(limit)
 
     def set_params(self, params):
         """Swap in validated parameters (dynamic_reconfigure); keeps state."""
@@ -203,7 +210,7 @@ class PositionController:
         sx, sy = saturate_error(ex, ey, p.error_saturation_m)
         raw = [self.pids[0].compute(sx, dt), self.pids[1].compute(sy, dt),
                self.pids[2].compute(heading_error, dt)]
-        vx, vy = saturate_linear(raw[0], raw[1], p.max_linear_m_s, p.saturation_mode)
+        vx, vy = saturate_linear(raw[0], raw[1], min(p.max_linear_m_s, self.speed_limit), p.saturation_mode)
         wz = max(-p.max_angular_rad_s, min(p.max_angular_rad_s, raw[2]))
         for pid, applied in zip(self.pids, (vx, vy, wz)):
             pid.track(applied)

@@ -10,7 +10,9 @@ thesis's choice) and ``stepwise`` (the next one when the previous is reached).
 
 It also decides when the global path must be planned again: the robot is
 farther than ``max_path_deviation_m`` from the path, it made no progress for
-``progress_timeout_s``, or ``replan_period_s`` has passed.  A periodic replan
+``progress_timeout_s``, ``replan_period_s`` has passed, or (with a
+line-of-sight check, beyond the thesis) the path ahead runs through an
+obstacle the costmap has seen (``path_blocked``).  A periodic replan
 replaces the path only if it is clearly shorter (``switch_ratio``), so the
 plan does not flip-flop between two ways round an obstacle.
 """
@@ -122,6 +124,7 @@ class SpatialHorizon:
         self.path_time = now
         self.best_remaining = math.inf
         self.progress_time = now
+        self.path_blocked = False
 
     def _window(self):
         """Points searched ahead for the nearest one: about 2 L + 0.5 m of path."""
@@ -151,6 +154,8 @@ class SpatialHorizon:
         if p.mode == STEPWISE and self.subgoal is not None \
                 and math.dist(pos, self.subgoal[:2]) > p.subgoal_reached_m:
             return self.subgoal
+        if line_of_sight is not None:
+            self.path_blocked = self._blocked_ahead(pos, line_of_sight)
         exit_point = circle_exit(self.points, pos, p.lookahead_m, self.progress_index)
         if exit_point is None:
             self.subgoal = self.goal
@@ -165,6 +170,16 @@ class SpatialHorizon:
             yaw = self.goal.theta
         self.subgoal = Pose2D(x, y, yaw)
         return self.subgoal
+
+    def _blocked_ahead(self, pos, line_of_sight):
+        """True when the path ahead, from 0.3 m to 2 L from the robot, crosses a blocked cell.
+
+        (Nearer points are skipped: the robot may stand in its own padding.)
+        """
+        ahead = self.points[self.progress_index:self.progress_index + self._window()]
+        d = np.hypot(ahead[:, 0] - pos[0], ahead[:, 1] - pos[1])
+        ahead = ahead[(d > 0.3) & (d <= 2.0 * self.params.lookahead_m)]
+        return ahead.size > 0 and line_of_sight.first_blocked(ahead) is not None
 
     def _visible_point(self, pos, j, line_of_sight, fallback):
         """Farthest path point between the progress point and index ``j`` seen from ``pos``."""

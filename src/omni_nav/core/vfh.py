@@ -23,18 +23,25 @@ Beyond the thesis, each switchable:
 - ``previous_weight`` > 0: among the admissible directions choose the one
   minimising |angle to subgoal| + previous_weight * |angle to the previous
   choice| (VFH+ direction cost), so the choice stops flipping sides;
-- ``escape``: when the robot itself stands on a cell above the threshold
-  (it cut a corner), lines that never get costlier than that cell (and stay
-  below the inscribed value 99) are admissible, so it can back away instead
-  of being stuck.
+- ``escape``: when the robot itself stands in its padded configuration-space
+  obstacle (it cut a corner, or a cell boundary fell just inside the
+  footprint), the first cells of each line (the padding plus two cells) are
+  not costed, so a line that leaves the obstacle the short way is admissible
+  and the robot backs out instead of being stuck.  Configuration-space
+  obstacles are at least a footprint wide, so no line can jump across one;
+- ``slowdown_time_s`` > 0: a speed limit regulated by clearance.  The
+  controller follows a new direction with a lag (plant time constant plus
+  the 10 Hz filter period), so the footprint strays from the checked line by
+  about speed x lag; the limit (clearance - margin) / slowdown_time keeps
+  that inside the free space around the footprint.
 All lines of one evaluation are costed in one numpy gather.
 """
 import math
 from dataclasses import dataclass, replace
 
 import numpy as np
-from scipy import ndimage
 
+from omni_nav.core.footprint import ConfigurationSpace, footprint_clearance
 from omni_nav.core.geometry import Pose2D, wrap_angle
 from omni_nav.core.raytrace import bresenham_line, bresenham_rays
 
@@ -61,6 +68,9 @@ class VfhParams:
     footprint: tuple = ()                 # polygon in base_link [m]; empty: thesis (point robot)
     footprint_padding_m: float = 0.05     # safety margin around the footprint
     escape: bool = False                  # thesis: False
+    slowdown_time_s: float = 0.0          # speed limit = (clearance - margin) / this; 0: no limit (thesis)
+    slowdown_margin_m: float = 0.02       # clearance kept at the limit [m]
+    min_speed_m_s: float = 0.1            # the limit never goes below this [m/s]
 
     def validate(self):
         if self.n_directions < 4:
@@ -75,6 +85,10 @@ class VfhParams:
             raise ValueError('previous_weight and footprint_padding_m must be >= 0')
         if self.footprint and len(self.footprint) < 3:
             raise ValueError('footprint needs at least 3 points')
+        if self.slowdown_time_s < 0 or self.slowdown_margin_m < 0 or self.min_speed_m_s <= 0:
+            raise ValueError('need slowdown_time_s >= 0, slowdown_margin_m >= 0, min_speed_m_s > 0')
+        if self.slowdown_time_s > 0 and not self.footprint:
+            raise ValueError('the clearance speed limit (slowdown_time_s) needs the footprint')
         return self
 
     def with_values(self, **changes):
@@ -91,6 +105,8 @@ class VfhResult:
     direction_rad: float       # world-frame direction chosen (nan when stuck)
     angles: np.ndarray         # world-frame direction of each circle point
     costs: np.ndarray          # line cost of each direction at the final radius
+    speed_limit_m_s: float = math.inf   # clearance speed limit (inf: none)
+    clearance_m: float = math.inf       # footprint to the nearest obstacle (within 1 m)
 
 
 def scan_order(n):
@@ -103,8 +119,11 @@ def scan_order(n):
     return np.array(order[:n])
 
 
-def line_costs(values, origin, resolution, start_xy, ends_x, ends_y, unknown_cost, how='max'):
-    """Cost of each Bresenham line from ``start_xy`` to the end points, vectorised."""
+def line_costs(values, origin, resolution, start_xy, ends_x, ends_y, unknown_cost, how='max', skip=0):
+    """Cost of each Bresenham line from ``start_xy`` to the end points, vectorised.
+
+    ``skip``: the first cells of every line (from the start cell on) are not costed.
+    """
     h, w = values.shape
     c0 = int(math.floor((start_xy[0] - origin[0]) / resolution))
     r0 = int(math.floor((start_xy[1] - origin[1]) / resolution))
@@ -116,6 +135,7 @@ def line_costs(values, origin, resolution, start_xy, ends_x, ends_y, unknown_cos
     looked = values[np.where(inside, rows, 0), np.where(inside, cols, 0)].astype(np.float64)
     cells = np.where(inside, np.where(looked < 0, unknown_cost, looked), cells)
     cells = np.where(valid, cells, 0.0)
+    cells[:, :skip] = 0.0
     return cells.max(axis=1) if how == 'max' else cells.sum(axis=1)
 
 
@@ -136,40 +156,6 @@ def line_costs_loop(values, origin, resolution, start_xy, ends_x, ends_y, unknow
     return np.array(out)
 
 
-def footprint_kernel(footprint, theta, resolution, padding):
-    """Cells covered by the padded footprint rotated by ``theta``: a centred boolean kernel."""
-    pts = np.asarray(footprint, dtype=float)
-    c, s = math.cos(theta), math.sin(theta)
-    rot = pts @ np.array([[c, s], [-s, c]])
-    reach = float(np.max(np.hypot(rot[:, 0], rot[:, 1]))) + padding
-    n = int(math.ceil(reach / resolution))
-    ys, xs = np.mgrid[-n:n + 1, -n:n + 1] * resolution
-    inside = np.ones(xs.shape, dtype=bool)
-    # Convex footprint: inside every edge's half plane, moved out by the padding.
-    area = 0.5 * np.sum(rot[:, 0] * np.roll(rot[:, 1], -1) - np.roll(rot[:, 0], -1) * rot[:, 1])
-    for (x1, y1), (x2, y2) in zip(rot, np.roll(rot, -1, axis=0)):
-        ex, ey = x2 - x1, y2 - y1
-        length = math.hypot(ex, ey)
-        outward = (ey / length, -ex / length) if area > 0 else (-ey / length, ex / length)
-        inside &= (xs - x1) * outward[0] + (ys - y1) * outward[1] <= padding + 1e-9
-    return inside
-
-
-def footprint_values(values, resolution, footprint, theta, padding, lethal=100):
-    """Costmap values with every cell where the footprint would hit a lethal cell set to 100.
-
-    The footprint is assumed point-symmetric about base_link (the robots' rectangles are),
-    so the configuration-space obstacle is the lethal set dilated by the footprint itself.
-    """
-    if not footprint:
-        return values
-    kernel = footprint_kernel(footprint, theta, resolution, padding)
-    blocked = ndimage.binary_dilation(values >= lethal, structure=kernel)
-    out = values.copy()
-    out[blocked] = 100
-    return out
-
-
 def preset(name, robot=None):
     """``thesis``: section 6.3.1 as written; ``improved``: every improvement on.
 
@@ -182,8 +168,19 @@ def preset(name, robot=None):
     if name == 'improved':
         footprint = tuple(robot.footprint) if robot is not None else ()
         return VfhParams(footprint=footprint, cost_threshold=99.0, cost_threshold_low=85.0, hysteresis=True,
-                         previous_weight=0.5, escape=True)
+                         previous_weight=0.5, escape=True, slowdown_time_s=0.35 if footprint else 0.0)
     raise ValueError('VFH preset must be thesis or improved, got %r' % name)
+
+
+def escape_cells(params, values, costmap, xy):
+    """Cells not costed at the start of a line from ``xy``: 0, or (``escape``, ``xy`` in a
+    blocked cell) the padding plus two cells."""
+    if not (params.escape and params.footprint):
+        return 0
+    col, row = costmap.world_to_cell(xy[0], xy[1])
+    if not costmap.in_bounds(col, row) or values[row, col] < params.cost_threshold:
+        return 0
+    return int(math.ceil(params.footprint_padding_m / costmap.resolution)) + 2
 
 
 class LineOfSight:
@@ -191,19 +188,33 @@ class LineOfSight:
 
     Used by the improved spatial horizon to pull a subgoal that hides behind
     an obstacle back along the path to the farthest visible point.
+    ``cspace``: a :class:`ConfigurationSpace` to share (the VFH filter's).
     """
 
-    def __init__(self, costmap, params, theta=0.0):
+    def __init__(self, costmap, params, theta=0.0, cspace=None):
         self.costmap = costmap
         self.params = params
-        self.values = footprint_values(costmap.data, costmap.resolution, params.footprint, theta,
-                                       params.footprint_padding_m)
+        cspace = cspace or ConfigurationSpace(params.footprint)
+        self.values = cspace.values(costmap, theta, params.footprint_padding_m)
 
     def clear(self, start, end):
-        """True when every cell of the Bresenham line costs less than the threshold."""
+        """True when every cell of the Bresenham line costs less than the threshold
+        (as the VFH filter costs it: with ``escape``, not its first cells when ``start`` is blocked)."""
+        skip = escape_cells(self.params, self.values, self.costmap, start)
         cost = line_costs(self.values, self.costmap.origin, self.costmap.resolution, start[:2],
-                          np.array([end[0]]), np.array([end[1]]), self.params.unknown_cost, 'max')[0]
+                          np.array([end[0]]), np.array([end[1]]), self.params.unknown_cost, 'max', skip)[0]
         return bool(cost < self.params.cost_threshold)
+
+    def first_blocked(self, points):
+        """Index of the first of ``points`` (n x 2) in a blocked cell, or None (off the costmap = free)."""
+        cm = self.costmap
+        pts = np.asarray(points, dtype=float).reshape(-1, 2)
+        col, row = cm.world_to_cell(pts[:, 0], pts[:, 1])
+        inside = cm.in_bounds(col, row)
+        blocked = np.zeros(len(pts), dtype=bool)
+        blocked[inside] = self.values[row[inside], col[inside]] >= self.params.cost_threshold
+        hits = np.nonzero(blocked)[0]
+        return int(hits[0]) if hits.size else None
 
 
 class VfhFilter:
@@ -220,32 +231,7 @@ class VfhFilter:
     def reset(self):
         self.previous_direction = None
         self.blocked_memory = np.zeros(self.params.n_directions, dtype=bool)
-        self._cspace = (None, None)
-
-    def _values(self, costmap, theta, padding):
-        """Costmap values in the footprint's configuration space (cached per costmap, heading, padding)."""
-        p = self.params
-        if not p.footprint:
-            return costmap.data
-        key = (id(costmap.data), round(theta, 2), padding)
-        if self._cspace[0] != key:
-            self._cspace = (key, footprint_values(costmap.data, costmap.resolution, p.footprint, theta,
-                                                  padding))
-        return self._cspace[1]
-
-    def _start_values(self, costmap, pose):
-        """The values to cost lines on; with ``escape`` a robot already inside its
-        padding (it cut a corner) is judged without the padding, so it can leave."""
-        p = self.params
-        values = self._values(costmap, pose.theta, p.footprint_padding_m)
-        if p.escape and p.footprint and self._cost_here(values, costmap, pose) >= p.cost_threshold:
-            values = self._values(costmap, pose.theta, 0.0)
-        return values
-
-    @staticmethod
-    def _cost_here(values, costmap, pose):
-        col, row = costmap.world_to_cell(pose.x, pose.y)
-        return float(values[row, col]) if costmap.in_bounds(col, row) else 0.0
+        self.cspace = ConfigurationSpace(self.params.footprint)
 
     def filter(self, costmap, pose, subgoal):
         """Set-point for the robot at ``pose`` heading for ``subgoal``."""
@@ -258,15 +244,16 @@ class VfhFilter:
         base = math.atan2(subgoal.y - pose.y, subgoal.x - pose.x)
         angles = wrap_angle(base + 2.0 * math.pi * np.arange(n) / n)
         radius = min(pose.distance_to(subgoal), p.max_radius_m)
-        values = self._start_values(costmap, pose)
-        threshold = self._threshold(values, costmap, pose)
+        values = self.cspace.values(costmap, pose.theta, p.footprint_padding_m)
+        skip = escape_cells(p, values, costmap, pose)
+        clearance, speed_limit = self._speed_limit(values, costmap, pose)
         order = scan_order(n)
         first = True
         while True:
             costs = line_costs(values, costmap.origin, costmap.resolution, (pose.x, pose.y),
                                pose.x + radius * np.cos(angles), pose.y + radius * np.sin(angles),
-                               p.unknown_cost, p.line_cost)
-            admissible = self._admissible(costs, angles, threshold)
+                               p.unknown_cost, p.line_cost, skip)
+            admissible = self._admissible(costs, angles, skip > 0)
             if admissible.any():
                 k = self._choose(admissible, angles, order)
                 status = CLEAR if (k == 0 and first and radius >= pose.distance_to(subgoal) - 1e-9) \
@@ -277,25 +264,27 @@ class VfhFilter:
                     setpoint = Pose2D(pose.x + radius * math.cos(angles[k]),
                                       pose.y + radius * math.sin(angles[k]), subgoal.theta)
                 self.previous_direction = float(angles[k])
-                return VfhResult(setpoint, status, radius, float(angles[k]), angles, costs)
+                return VfhResult(setpoint, status, radius, float(angles[k]), angles, costs, speed_limit,
+                                 clearance)
             first = False
             if radius <= p.min_radius_m + 1e-9:
                 self.previous_direction = None
-                return VfhResult(Pose2D(*pose), STUCK, radius, math.nan, angles, costs)
+                return VfhResult(Pose2D(*pose), STUCK, radius, math.nan, angles, costs, speed_limit,
+                                 clearance)
             radius = max(p.min_radius_m, radius - p.radius_step_m)
 
-    def _threshold(self, values, costmap, pose):
-        """The blocking threshold of this evaluation (raised by ``escape``)."""
+    def _speed_limit(self, values, costmap, pose):
+        """(clearance, speed limit) at ``pose``; inf, inf without ``slowdown_time_s``."""
         p = self.params
-        if not p.escape:
-            return p.cost_threshold
-        here = self._cost_here(values, costmap, pose)
-        return max(p.cost_threshold, min(here + 1.0, 99.0))
+        if p.slowdown_time_s <= 0:
+            return math.inf, math.inf
+        clearance = footprint_clearance(values, costmap, (pose.x, pose.y), p.footprint_padding_m)
+        return clearance, max(p.min_speed_m_s, (clearance - p.slowdown_margin_m) / p.slowdown_time_s)
 
-    def _admissible(self, costs, angles, threshold):
+    def _admissible(self, costs, angles, escaping=False):
         p = self.params
-        if not p.hysteresis or threshold > p.cost_threshold:
-            return costs < threshold
+        if not p.hysteresis or escaping:
+            return costs < p.cost_threshold
         # Memory in world-angle bins, so it survives the circle turning with the subgoal.
         bins = np.floor((angles + math.pi) / (2 * math.pi) * p.n_directions).astype(int) % p.n_directions
         was_blocked = self.blocked_memory[bins]

@@ -46,7 +46,8 @@ class NavConfig:
 def nav_config(robot, variant='improved', **horizon):
     """The navigation layer for ``robot``: the ``thesis`` VFH or the ``improved`` stack.
 
-    ``improved`` plans with a 5 cm padding on the inscribed radius, uses the
+    ``improved`` plans with a 5 cm padding on the inscribed radius and on the
+    footprint (its configuration space at the start heading), uses the
     footprint-aware VFH with hysteresis, direction preference and escape,
     pulls hidden subgoals back along the path, and replans with the
     obstacles the lidar has seen.
@@ -54,7 +55,8 @@ def nav_config(robot, variant='improved', **horizon):
     improved = variant == 'improved'
     r_plan = robot.inscribed_radius_m + (0.05 if improved else 0.0)
     return NavConfig(
-        planner=PlannerParams(inscribed_radius_m=r_plan, inflation_radius_m=max(0.55, r_plan + 0.1)),
+        planner=PlannerParams(inscribed_radius_m=r_plan, inflation_radius_m=max(0.55, r_plan + 0.1),
+                              footprint=tuple(robot.footprint) if improved else ()),
         horizon=HorizonParams(**horizon),
         costmap=LocalCostmapParams(inscribed_radius_m=robot.inscribed_radius_m,
                                    inflation_radius_m=max(0.55, robot.inscribed_radius_m + 0.1)),
@@ -185,17 +187,19 @@ class _Stack:
             if not self.make_plan(self.pose, now):
                 return
         grid = self.costmap.grid() if self.have_costmap else None
-        los = LineOfSight(grid, self.nav.vfh, self.pose.theta) \
+        los = LineOfSight(grid, self.nav.vfh, self.pose.theta, self.vfh.cspace) \
             if self.nav.line_of_sight and grid is not None else None
         subgoal = self.horizon.update(self.pose, now, los)
         result = None
         if self.nav.vfh.enabled and self.have_costmap:
             result = self.vfh.filter(grid, self.pose, subgoal)
+            self.controller.set_speed_limit(result.speed_limit_m_s)
             self.stuck_events += result.status == STUCK
             setpoint = result.setpoint
         else:
             setpoint = subgoal
-        blocked = self.nav.replan_on_obstacles and result is not None and result.status != CLEAR
+        blocked = self.nav.replan_on_obstacles and (self.horizon.path_blocked or
+                                                    (result is not None and result.status != CLEAR))
         reason = self.horizon.replan_reason(self.pose, now, blocked)
         if reason is not None:
             if self.nav.replan_on_obstacles and grid is not None:

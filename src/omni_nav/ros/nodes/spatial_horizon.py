@@ -43,6 +43,7 @@ from omni_nav.cfg import SpatialHorizonConfig
 from omni_nav.core.planner import path_length
 from omni_nav.core.robot import load_robot
 from omni_nav.core.spatial_horizon import HorizonParams, SpatialHorizon
+from omni_nav.core.footprint import ConfigurationSpace
 from omni_nav.core.vfh import LineOfSight
 from omni_nav.core.vfh import preset as vfh_preset
 from omni_nav.ros import conversions as conv
@@ -76,7 +77,7 @@ class SpatialHorizonNode:
         self.planner_status = ''
         self.los_params = vfh_preset('improved', load_robot(rospy.get_param('~robot', 'omni')))
         self.costmap = None
-        self.los = (None, None)          # (costmap id, heading) -> LineOfSight, rebuilt only on change
+        self.cspace = ConfigurationSpace(self.los_params.footprint)   # rebuilt only on a new costmap or heading
         if rospy.get_param('~line_of_sight', True):
             rospy.Subscriber('local_costmap', OccupancyGrid, self.on_costmap, queue_size=1)
         self.reconfigure = Server(SpatialHorizonConfig, self.on_reconfigure)
@@ -125,10 +126,7 @@ class SpatialHorizonNode:
         """A LineOfSight on a fresh costmap (1 s), or None."""
         if self.costmap is None or rospy.get_time() - self.costmap[1] > 1.0:
             return None
-        key = (id(self.costmap[0]), round(self.pose.theta, 2))
-        if self.los[0] != key:
-            self.los = (key, LineOfSight(self.costmap[0], self.los_params, self.pose.theta))
-        return self.los[1]
+        return LineOfSight(self.costmap[0], self.los_params, self.pose.theta, self.cspace)
 
     def on_controller_status(self, msg):
         self.controller_status = msg.data

@@ -1,0 +1,138 @@
+"""Footprint configuration space, clearance speed limit, escape, footprint-aware planning."""
+import math
+
+import numpy as np
+import pytest
+
+from omni_nav.core.footprint import ConfigurationSpace, footprint_clearance
+from omni_nav.core.geometry import Pose2D
+from omni_nav.core.grid_map import GridMap
+from omni_nav.core.planner import GlobalPlanner, PlannerParams, PlanningError
+from omni_nav.core.position_controller import ControllerParams, PositionController
+from omni_nav.core.spatial_horizon import SpatialHorizon
+from omni_nav.core.vfh import CLEAR, STUCK, LineOfSight, VfhFilter, VfhParams, escape_cells
+
+RECT = ((0.25, 0.15), (-0.25, 0.15), (-0.25, -0.15), (0.25, -0.15))      # 0.5 x 0.3 m
+
+
+def grid_with(cells, size=80, res=0.05):
+    data = np.zeros((size, size), dtype=np.int8)
+    for rows, cols in cells:
+        data[rows, cols] = 100
+    return GridMap(data, res, (0.0, 0.0, 0.0))
+
+
+def test_cache_recomputes_for_a_new_array_and_reuses_the_same_one():
+    space = ConfigurationSpace(RECT)
+    first = grid_with([(slice(40, 42), slice(40, 42))])
+    v1 = space.values(first, 0.0, 0.05)
+    assert space.values(first, 0.001, 0.05) is v1           # same costmap, heading within rounding
+    moved = grid_with([(slice(10, 12), slice(10, 12))])
+    v2 = space.values(moved, 0.0, 0.05)
+    assert v2 is not v1 and v2[11, 11] == 100 and v2[41, 41] == 0
+    # A fresh array equal in shape (an allocator may hand out the freed address) is never stale.
+    del first, v1
+    again = grid_with([(slice(60, 62), slice(60, 62))])
+    assert space.values(again, 0.0, 0.05)[61, 61] == 100
+
+
+def test_footprint_clearance_measures_the_gap_to_a_wall():
+    grid = grid_with([(slice(0, 80), slice(50, 52))])        # wall face at x = 2.50 m
+    space = ConfigurationSpace(RECT)
+    values = space.values(grid, 0.0, 0.05)
+    # Front edge at x + 0.25; at x = 2.0 the gap is 0.25 m (within one cell).
+    assert footprint_clearance(values, grid, (2.0, 2.0), 0.05) == pytest.approx(0.25, abs=0.051)
+    assert footprint_clearance(values, grid, (2.22, 2.0), 0.05) == 0.0       # inside the padding
+    assert footprint_clearance(values, grid, (0.5, 2.0), 0.05) == math.inf   # nothing within 1 m
+
+
+def test_speed_limit_grows_with_clearance_and_never_stops_the_robot():
+    grid = grid_with([(slice(0, 80), slice(50, 52))])
+    params = VfhParams(footprint=RECT, cost_threshold=99.0, escape=True, slowdown_time_s=0.35)
+    vfh = VfhFilter(params)
+    limits = [vfh.filter(grid, (x, 2.0, 0.0), (x, 3.0, 0.0)).speed_limit_m_s for x in (1.9, 2.0, 2.1, 2.2)]
+    assert limits == sorted(limits, reverse=True)
+    assert limits[-1] == params.min_speed_m_s
+    r = vfh.filter(grid, (2.0, 2.0, 0.0), (2.0, 3.0, 0.0))
+    assert r.speed_limit_m_s == pytest.approx((r.clearance_m - 0.02) / 0.35)
+    assert VfhFilter(VfhParams()).filter(grid, (2.0, 2.0, 0.0), (2.0, 3.0, 0.0)).speed_limit_m_s == math.inf
+    with pytest.raises(ValueError, match='footprint'):
+        VfhParams(slowdown_time_s=0.3).validate()
+
+
+def test_escape_leaves_a_cell_boundary_that_fell_inside_the_footprint():
+    # The front edge overlaps the wall's first cell by 1 cm: every line starts blocked.
+    grid = grid_with([(slice(0, 80), slice(50, 52))])
+    pose, sub = (2.26, 2.0, 0.0), (2.26, 3.5, 0.0)
+    strict = VfhFilter(VfhParams(footprint=RECT, cost_threshold=99.0))
+    assert strict.filter(grid, pose, sub).status == STUCK
+    escaping = VfhFilter(VfhParams(footprint=RECT, cost_threshold=99.0, escape=True))
+    r = escaping.filter(grid, pose, sub)
+    assert r.status != STUCK and r.setpoint.x < pose[0] + 0.05      # it never heads into the wall
+    values = escaping.cspace.values(grid, 0.0, 0.05)
+    assert escape_cells(escaping.params, values, grid, pose) == 3
+    assert escape_cells(escaping.params, values, grid, (1.0, 2.0)) == 0
+    # Deep inside the wall it stays stuck: skipping three cells cannot jump a footprint-wide obstacle.
+    assert escaping.filter(grid, (2.55, 2.0, 0.0), (2.55, 3.5, 0.0)).status == STUCK
+
+
+def test_line_of_sight_and_path_blocked_ahead():
+    grid = grid_with([(slice(30, 50), slice(50, 52))])      # a wall across y 1.5..2.5 at x 2.5
+    params = VfhParams(footprint=RECT, cost_threshold=99.0, escape=True)
+    los = LineOfSight(grid, params, 0.0)
+    assert not los.clear((1.5, 2.0), (3.5, 2.0))
+    assert los.clear((1.5, 0.5), (3.5, 0.5))
+    horizon = SpatialHorizon()
+    xs = np.linspace(1.0, 3.5, 51)
+    horizon.set_path([(x, 2.0, 0.0) for x in xs], (3.5, 2.0, 0.0), 0.0)
+    sub = horizon.update(Pose2D(1.0, 2.0, 0.0), 0.1, los)
+    assert horizon.path_blocked and sub.x < 2.5 - 0.25       # pulled back in front of the wall
+    assert horizon.replan_reason(Pose2D(1.0, 2.0, 0.0), 1.5, horizon.path_blocked) == 'blocked'
+    horizon.set_path([(x, 0.5, 0.0) for x in xs], (3.5, 0.5, 0.0), 2.0)
+    horizon.update(Pose2D(1.0, 0.5, 0.0), 2.1, los)
+    assert not horizon.path_blocked
+
+
+def slot_map(slot_rows):
+    """A wall across the map at x 2.0..2.1 with one slot; free otherwise."""
+    data = np.zeros((80, 80), dtype=np.int8)
+    data[:, 40:42] = 100
+    data[slot_rows, 40:42] = 0
+    return GridMap(data, 0.05, (0.0, 0.0, 0.0))
+
+
+def test_footprint_planner_refuses_a_slot_the_circle_fits_but_the_rectangle_does_not():
+    grid = slot_map(slice(34, 46))                          # a 0.6 m slot
+    circle = GlobalPlanner(PlannerParams(inscribed_radius_m=0.15, inflation_radius_m=0.3))
+    circle.set_map(grid)
+    assert circle.plan((1.0, 2.0, 0.0), (3.0, 2.0, 0.0)).length_m == pytest.approx(2.0, abs=0.05)
+    footprint = GlobalPlanner(PlannerParams(inscribed_radius_m=0.15, inflation_radius_m=0.3, footprint=RECT))
+    footprint.set_map(grid)
+    # At heading 0 the 0.3 m side crosses the slot: it fits, and the path keeps to its middle.
+    path = np.asarray(footprint.plan((1.0, 2.0, 0.0), (3.0, 2.0, 0.0)).poses)
+    at_wall = path[np.abs(path[:, 0] - 2.05) < 0.05]
+    assert np.all(np.abs(at_wall[:, 1] - 2.0) < 0.05)
+    # Turned 90 degrees the 0.5 m side must cross the 0.6 m slot with 5 cm padding each side: no way.
+    with pytest.raises(PlanningError) as err:
+        footprint.plan((1.0, 2.0, math.pi / 2), (3.0, 2.0, math.pi / 2))
+    assert err.value.reason == 'disconnected'
+
+
+def test_controller_speed_limit_caps_the_linear_speed():
+    ctl = PositionController(ControllerParams(kp=(2.0, 2.0, 2.0)))
+    ctl.set_goal((3.0, 0.0, 0.0))
+    assert ctl.update((0.0, 0.0, 0.0), 0.01).cmd_world[0] == pytest.approx(1.0)   # e_max 0.5 x Kp 2
+    ctl.set_speed_limit(0.3)
+    assert ctl.update((0.0, 0.0, 0.0), 0.01).cmd_world[0] == pytest.approx(0.3)
+    ctl.set_speed_limit(math.inf)
+    assert ctl.update((0.0, 0.0, 0.0), 0.01).cmd_world[0] == pytest.approx(1.0)
+    for bad in (0.0, -1.0, math.nan):
+        with pytest.raises(ValueError):
+            ctl.set_speed_limit(bad)
+
+
+def test_vfh_clear_when_nothing_is_near():
+    grid = grid_with([])
+    r = VfhFilter(VfhParams(footprint=RECT, cost_threshold=99.0, slowdown_time_s=0.35)).filter(
+        grid, (2.0, 2.0, 0.0), (3.0, 2.0, 0.0))
+    assert r.status == CLEAR and r.speed_limit_m_s == math.inf
