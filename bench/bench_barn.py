@@ -4,10 +4,12 @@
 Protocol (shared/benchmarks/barn/README.md): start 2.175 m before the field,
 goal 10 m on; success = within 1 m of the goal, no collision, under 100 s;
 score = success x OT / clip(T, 2 OT, 8 OT), OT = reference length / 2 m/s.
-Variants: the thesis VFH, each improvement on its own, and all together.
-The single improvements run on every 5th world; the thesis VFH and the
-improved stack on the same subset (quick) or on all 50 worlds (``--full``).
-Runs in parallel on the machine's cores.
+Variants: the thesis VFH, each improvement on its own, all together, all
+but the clearance speed limit, and the last two again with imperfect sensors
+(mocap noise 5 mm / 5 mrad, 5 % of scans lost, 100 ms latency on poses and
+scans) to show what the speed limit buys.  The single improvements run on
+every 5th world; the other variants on the same subset (quick) or on all 50
+worlds (``--full``).  Runs in parallel on the machine's cores.
 """
 import multiprocessing
 import sys
@@ -20,17 +22,27 @@ from bench_common import header, shared_dir
 from omni_nav.core.position_controller import ControllerParams
 from omni_nav.core.robot import load_robot
 from omni_nav.sim.barn import TIME_LIMIT_S, SUCCESS_RADIUS_M, barn_indices, load_barn
+from omni_nav.sim.faults import Faults
 from omni_nav.sim.runner import Scenario, nav_config, run_scenario
 
 DWA = {'success': 88.0, 'collision': 4.8, 'timeout': 7.2, 'time': 33.47, 'score': 0.1693}
+NO_LIMIT = 'improved, no speed limit'
+LATE = ', 100 ms latency'
+LATE_FAULTS = Faults(pose_noise_std=(0.005, 0.005, 0.005), scan_drop_prob=0.05, latency_s=0.1)
+SINGLES = ['+footprint', '+hysteresis', '+replanning']
+VARIANTS = ['thesis'] + SINGLES + ['improved', NO_LIMIT, 'improved' + LATE, NO_LIMIT + LATE]
 
 
 def variant_config(robot, name):
     """The NavConfig of a variant: thesis, one improvement, or all."""
     thesis, improved = nav_config(robot, 'thesis'), nav_config(robot, 'improved')
+    name = name.replace(LATE, '')
     if name == 'thesis':
         return thesis
     if name == 'improved':
+        return improved
+    if name == NO_LIMIT:
+        improved.vfh = improved.vfh.with_values(slowdown_time_s=0.0)
         return improved
     if name == '+footprint':
         thesis.vfh = thesis.vfh.with_values(footprint=improved.vfh.footprint, cost_threshold=99.0,
@@ -53,7 +65,8 @@ def run_one(job):
     run = run_scenario(Scenario(robot, case.start, [case.goal], world=case.world,
                                 nav=variant_config(robot, variant), timeout_s=TIME_LIMIT_S,
                                 success_radius_m=SUCCESS_RADIUS_M, settle_after_s=0.0,
-                                params=ControllerParams(kp=(2.0, 2.0, 2.0)), stop_on_collision=True))
+                                params=ControllerParams(kp=(2.0, 2.0, 2.0)), stop_on_collision=True,
+                                faults=LATE_FAULTS if variant.endswith(LATE) else Faults()))
     success = run.reached and run.collisions == 0
     return dict(index=index, variant=variant, success=success, collision=run.collisions > 0,
                 timeout=not run.reached and run.collisions == 0, time=run.time_to_goal_s,
@@ -74,10 +87,9 @@ def main():
     every = barn_indices(shared_dir() + '/benchmarks/barn')
     subset = every[::5]
     indices = every if full else subset
-    # The thesis VFH and all improvements on every world; each single improvement on the subset.
-    variants = ['thesis', '+footprint', '+hysteresis', '+replanning', 'improved']
-    jobs = [(i, v) for v in ('thesis', 'improved') for i in indices] + \
-        [(i, v) for v in variants[1:4] for i in subset]
+    # Each single improvement on the subset, the other variants on ``indices``.
+    jobs = [(i, v) for v in VARIANTS if v not in SINGLES for i in indices] + \
+        [(i, v) for v in SINGLES for i in subset]
     rows = []
     with multiprocessing.Pool() as pool:
         for k, row in enumerate(pool.imap_unordered(run_one, jobs), 1):
@@ -87,20 +99,20 @@ def main():
                 'success' if row['success'] else 'collision' if row['collision'] else 'time-out',
                 row['wall'], row['sim']), file=sys.stderr, flush=True)
     print(header('BARN navigation (mecanum robot, Kp 2)'))
-    print('Headless runner; time-outs include runs that stopped without reaching the goal. The thesis VFH and '
-          'the improved stack ran on %d worlds; each single improvement on the subset of %d (every 5th).\n'
-          % (len(indices), len(subset)))
+    print('Headless runner; time-outs include runs that stopped without reaching the goal. Each single '
+          'improvement ran on the subset of %d worlds (every 5th), the other variants on %d. "%s": mocap noise '
+          '5 mm / 5 mrad, 5 %% of scans lost, poses and scans 100 ms late.\n' % (len(subset), len(indices), LATE[2:]))
     print('| variant | worlds | success [%] | collisions [%] | time-outs [%] | mean time [s] | mean score |')
     print('|---|---|---|---|---|---|---|')
     print('| DWA baseline (BARN challenge, Jackal) | 300 | %.1f | %.1f | %.1f | %.2f | %.4f |' % (
         DWA['success'], DWA['collision'], DWA['timeout'], DWA['time'], DWA['score']))
-    for v in variants:
+    for v in VARIANTS:
         s, c, t, mt, sc, n = summarise([r for r in rows if r['variant'] == v])
         print('| %s | %d | %.1f | %.1f | %.1f | %.2f | %.4f |' % (v, n, s, c, t, mt, sc))
     print('\nPer difficulty third (BARN index 0-99, 100-199, 200-299): success [%] / mean score\n')
     print('| variant | easy | medium | hard |')
     print('|---|---|---|---|')
-    for v in variants:
+    for v in VARIANTS:
         cells = []
         for lo, hi in ((0, 100), (100, 200), (200, 300)):
             part = [r for r in rows if r['variant'] == v and lo <= r['index'] < hi]

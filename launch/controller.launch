@@ -8,6 +8,7 @@
     <param name="robot" value="$(arg robot)"/>
     <param name="clicked_point_waypoints" value="$(arg waypoint_clicks)"/>
     <remap from="pose" to="$(arg pose_topic)"/>
+    <remap from="speed_limit" to="vfh/speed_limit"/>
     <param if="$(eval kp != '')" name="kp_x" value="$(arg kp)"/>
     <param if="$(eval kp != '')" name="kp_y" value="$(arg kp)"/>
     <param if="$(eval kp != '')" name="kp_theta" value="$(arg kp)"/>

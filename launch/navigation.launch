@@ -15,6 +15,7 @@
       <param name="robot" value="$(arg robot)"/>
       <param name="use_observed_obstacles" value="$(eval vfh == 'improved')"/>
       <param name="plan_padding" value="$(eval 0.05 if vfh == 'improved' else 0.0)"/>
+      <param name="footprint_aware" value="$(eval vfh == 'improved')"/>
       <remap from="pose" to="$(arg pose_topic)"/>
     </node>
     <node pkg="omni_nav" type="local_costmap" name="local_costmap" output="screen">

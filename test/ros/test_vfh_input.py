@@ -1,14 +1,15 @@
 #!/usr/bin/env python3
-"""rostest of the vfh node alone: stale or foreign costmaps make it hold, good data recovers."""
+"""rostest of the vfh node: stale or foreign costmaps make it hold, good data recovers;
+its clearance speed limit reaches the pid_controller."""
 import math
 import unittest
 
 import numpy as np
 import rospy
 import rostest
-from geometry_msgs.msg import PoseStamped
+from geometry_msgs.msg import PoseStamped, Twist
 from nav_msgs.msg import OccupancyGrid
-from std_msgs.msg import String
+from std_msgs.msg import Float64, String
 
 from omni_nav.core.grid_map import GridMap
 from omni_nav.ros import conversions as conv
@@ -26,6 +27,10 @@ class VfhInput(unittest.TestCase):
         self.send_costmap = True
         rospy.Subscriber('vfh/status', String, lambda m: setattr(self, 'status', m.data))
         rospy.Subscriber('setpoint', PoseStamped, lambda m: self.setpoints.append(conv.pose2d_from_msg(m)[1]))
+        self.limit = None
+        self.speeds = []
+        rospy.Subscriber('vfh/speed_limit', Float64, lambda m: setattr(self, 'limit', m.data))
+        rospy.Subscriber('cmd_vel', Twist, lambda m: self.speeds.append(math.hypot(m.linear.x, m.linear.y)))
         self.pose_pub = rospy.Publisher('pose', PoseStamped, queue_size=1)
         self.subgoal_pub = rospy.Publisher('subgoal', PoseStamped, queue_size=1)
         self.costmap_pub = rospy.Publisher('local_costmap', OccupancyGrid, queue_size=1)
@@ -63,6 +68,21 @@ class VfhInput(unittest.TestCase):
         self.grid.data[50:75, 75:78] = 100
         self.assertTrue(wait_until(lambda: self.status == 'detour', 3.0), self.status)
         self.assertFalse(self.last_is(SUBGOAL))
+
+    def test_speed_limit_reaches_the_controller(self):
+        self.assertTrue(wait_until(lambda: self.status == 'clear' and self.limit == 0.0, 10.0), self.limit)
+        self.assertTrue(wait_until(lambda: self.speeds and self.speeds[-1] > 1.1, 3.0))   # 1.2 m/s saturation
+        # A wall 0.15 m behind the rear edge (x -0.25): limit (0.15 - 0.02) / 0.15 s.
+        self.grid.data[:, 50:52] = 100
+        self.assertTrue(wait_until(lambda: self.limit is not None and 0.5 < self.limit < 1.0, 3.0), self.limit)
+        limit = self.limit
+        del self.speeds[:]
+        self.assertTrue(wait_until(lambda: len(self.speeds) > 20, 3.0))
+        self.assertLessEqual(max(self.speeds[-20:]), limit + 1e-6)
+        self.assertGreater(min(self.speeds[-20:]), 0.5 * limit)
+        self.grid.data[:] = 0                           # gone again: no limit
+        self.assertTrue(wait_until(lambda: self.limit == 0.0, 3.0), self.limit)
+        self.assertTrue(wait_until(lambda: self.speeds[-1] > 1.1, 3.0))
 
 
 if __name__ == '__main__':

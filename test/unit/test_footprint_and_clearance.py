@@ -136,3 +136,12 @@ def test_vfh_clear_when_nothing_is_near():
     r = VfhFilter(VfhParams(footprint=RECT, cost_threshold=99.0, slowdown_time_s=0.35)).filter(
         grid, (2.0, 2.0, 0.0), (3.0, 2.0, 0.0))
     assert r.status == CLEAR and r.speed_limit_m_s == math.inf
+
+
+def test_float32_resolution_keeps_the_whole_kernel():
+    # OccupancyGrid carries the resolution as float32: 0.05 -> 0.0500000007.
+    from omni_nav.core.footprint import footprint_kernel
+    exact = footprint_kernel(RECT, 0.0, 0.05, 0.05)
+    f32 = footprint_kernel(RECT, 0.0, float(np.float32(0.05)), 0.05)
+    np.testing.assert_array_equal(exact, f32)
+    assert exact.sum(axis=1).max() == 13             # x from -0.30 to 0.30 in 5 cm steps

@@ -27,7 +27,8 @@ def footprint_kernel(footprint, theta, resolution, padding):
         ex, ey = x2 - x1, y2 - y1
         length = math.hypot(ex, ey)
         outward = (ey / length, -ex / length) if area > 0 else (-ey / length, ex / length)
-        inside &= (xs - x1) * outward[0] + (ys - y1) * outward[1] <= padding + 1e-9
+        # 1 um slack: a float32 resolution (OccupancyGrid) must not drop a row of cells.
+        inside &= (xs - x1) * outward[0] + (ys - y1) * outward[1] <= padding + 1e-6
     return inside
 
 

@@ -151,11 +151,10 @@ class SpatialHorizon:
         if remaining < self.best_remaining - p.min_progress_m:
             self.best_remaining = remaining
             self.progress_time = now
+        self.path_blocked = line_of_sight is not None and self._blocked_ahead(pos, line_of_sight)
         if p.mode == STEPWISE and self.subgoal is not None \
                 and math.dist(pos, self.subgoal[:2]) > p.subgoal_reached_m:
             return self.subgoal
-        if line_of_sight is not None:
-            self.path_blocked = self._blocked_ahead(pos, line_of_sight)
         exit_point = circle_exit(self.points, pos, p.lookahead_m, self.progress_index)
         if exit_point is None:
             self.subgoal = self.goal

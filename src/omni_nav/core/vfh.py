@@ -168,7 +168,7 @@ def preset(name, robot=None):
     if name == 'improved':
         footprint = tuple(robot.footprint) if robot is not None else ()
         return VfhParams(footprint=footprint, cost_threshold=99.0, cost_threshold_low=85.0, hysteresis=True,
-                         previous_weight=0.5, escape=True, slowdown_time_s=0.35 if footprint else 0.0)
+                         previous_weight=0.5, escape=True, slowdown_time_s=0.15 if footprint else 0.0)
     raise ValueError('VFH preset must be thesis or improved, got %r' % name)
 
 

@@ -10,7 +10,8 @@ logged and published on ``~status``.
 |---|---|---|
 | ~robot | omni | robot YAML: the footprint radii |
 | ~plan_radius | inscribed | lethal zone around obstacles: inscribed or circumscribed radius ... |
-| ~plan_padding | 0.05 | ... plus this padding [m] (the VFH checks the real footprint) |
+| ~plan_padding | 0.05 | ... plus this padding [m]; also the footprint's padding |
+| ~footprint_aware | true | inflate the footprint's configuration space at the start heading, not a circle |
 | ~inflation_radius | max(0.55, plan radius + 0.1) | [m] costmap_2d inflation_radius |
 | ~cost_scaling_factor | 10.0 | costmap_2d inflation exponent |
 | ~use_astar | true | A* (true) or Dijkstra |
@@ -45,7 +46,9 @@ def planner_params_from_ros(robot):
     """PlannerParams from the private parameters (robot radii as defaults)."""
     radius_name = get_choice('plan_radius', 'inscribed', ('inscribed', 'circumscribed'))
     radius = robot.circumscribed_radius_m if radius_name == 'circumscribed' else robot.inscribed_radius_m
-    radius += get_float('plan_padding', 0.05, minimum=0.0)
+    padding = get_float('plan_padding', 0.05, minimum=0.0)
+    radius += padding
+    footprint = tuple(robot.footprint) if rospy.get_param('~footprint_aware', True) else ()
     try:
         return PlannerParams(
             use_astar=bool(rospy.get_param('~use_astar', True)),
@@ -57,7 +60,8 @@ def planner_params_from_ros(robot):
             inflation_radius_m=get_float('inflation_radius', max(0.55, radius + 0.1)),
             cost_scaling_factor=get_float('cost_scaling_factor', 10.0),
             orientation_mode=get_choice('orientation_mode', 'forward', ('none', 'forward', 'goal')),
-            smooth=bool(rospy.get_param('~smooth', True))).validate()
+            smooth=bool(rospy.get_param('~smooth', True)),
+            footprint=footprint, footprint_padding_m=padding).validate()
     except ValueError as err:
         raise ParamError(str(err)) from None
 

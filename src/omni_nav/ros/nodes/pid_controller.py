@@ -12,9 +12,11 @@ No pose for ``~pose_timeout`` (50 ms) -> zero velocity until poses return.
 | ~frame_id | map | frame of poses and set-points (empty set-point frame = this) |
 | ~clicked_point_waypoints | true | RViz "Publish Point" appends a waypoint (the thesis's joystick) |
 | ~trajectory_length | 600 | poses kept in ``~trajectory`` (sampled at 5 Hz) |
+| ~speed_limit_timeout | 0.5 | a ``speed_limit`` older than this no longer applies [s] |
 | kp_x ... switch_distance_m | cfg/PositionController.cfg | dynamic_reconfigure, see README |
 
-Topics: subscribes ``setpoint`` (PoseStamped), ``waypoints`` (nav_msgs/Path),
+Topics: subscribes ``setpoint`` (PoseStamped), ``speed_limit`` (std_msgs/Float64
+[m/s], the VFH's clearance limit; 0 = none), ``waypoints`` (nav_msgs/Path),
 ``/clicked_point`` (PointStamped), ``pose`` (PoseStamped) and ``odom``
 (Odometry), whichever publishes; publishes ``footprint`` (PolygonStamped in
 base_link, 5 Hz) and ``~trajectory`` (Path, the pose history);
@@ -30,7 +32,7 @@ import rospy
 from dynamic_reconfigure.server import Server
 from geometry_msgs.msg import Point32, PointStamped, PolygonStamped, PoseStamped
 from nav_msgs.msg import Odometry, Path
-from std_msgs.msg import String
+from std_msgs.msg import Float64, String
 
 from omni_nav.cfg import PositionControllerConfig
 from omni_nav.core.geometry import Pose2D
@@ -75,6 +77,8 @@ class PidControllerNode:
                     rospy.set_param('~%s_%s' % (gain, name), values[axis])
         self.frame_id = rospy.get_param('~frame_id', 'map')
         self.pose_timeout = get_float('pose_timeout', 0.05, minimum=0.001)
+        self.speed_limit_timeout = get_float('speed_limit_timeout', 0.5, minimum=0.01)
+        self.speed_limit = (math.inf, -math.inf)      # (limit, receive time)
         rate = get_float('rate', 100.0, minimum=1.0, maximum=1000.0)
         self.lock = threading.Lock()
         self.pose = None
@@ -90,6 +94,7 @@ class PidControllerNode:
         rospy.Subscriber('pose', PoseStamped, self.on_pose, queue_size=1)
         rospy.Subscriber('odom', Odometry, self.on_pose, queue_size=1)
         rospy.Subscriber('setpoint', PoseStamped, self.on_setpoint, queue_size=1)
+        rospy.Subscriber('speed_limit', Float64, self.on_speed_limit, queue_size=1)
         rospy.Subscriber('waypoints', Path, self.on_waypoints, queue_size=1)
         self.footprint = PolygonStamped()
         self.footprint.header.frame_id = rospy.get_param('~base_frame', 'base_link')
@@ -144,6 +149,12 @@ class PidControllerNode:
         frame_id, pose = conv.pose2d_from_msg(msg)
         self.set_targets(frame_id, [pose], 'setpoint')
 
+    def on_speed_limit(self, msg):
+        if math.isnan(msg.data) or msg.data < 0:
+            rospy.logwarn_throttle(1.0, 'pid_controller: speed limit %r refused' % msg.data)
+            return
+        self.speed_limit = (msg.data if msg.data > 0 else math.inf, rospy.get_time())
+
     def on_waypoints(self, msg):
         self.set_targets(msg.header.frame_id, conv.poses_from_path(msg), 'waypoints')
 
@@ -193,6 +204,8 @@ class PidControllerNode:
             return
         if dt <= 0.0:
             return
+        limit, received = self.speed_limit
+        self.controller.set_speed_limit(limit if now - received <= self.speed_limit_timeout else math.inf)
         out = self.controller.update(pose, dt)
         self.cmd_pub.publish(conv.twist_msg(out.cmd_body))
         self.publish_status(out.status)

@@ -227,7 +227,8 @@ class SpatialHorizonNode:
                 los = self.line_of_sight()
                 with self.lock:
                     subgoal = self.horizon.update(self.pose, now, los)
-                    blocked = self.replan_on_blocked and self.vfh_status in ('detour', 'stuck')
+                    blocked = self.replan_on_blocked and (self.horizon.path_blocked or
+                                                          self.vfh_status in ('detour', 'stuck'))
                     reason = self.horizon.replan_reason(self.pose, now, blocked)
                 stamp = rospy.Time.now()
                 self.subgoal_pub.publish(conv.pose_stamped(subgoal, self.frames.fixed_frame, stamp))

@@ -12,6 +12,8 @@ costs, hysteresis, a preference for the previous direction, escape.  With
 | ~enabled | true | false: subgoal -> setpoint unchanged |
 | ~cost_threshold | thesis 50, improved 99 | lines at or above are blocked (0..100) |
 | ~footprint_padding | 0.05 | improved: margin around the footprint [m] |
+| ~slowdown_time | improved 0.15, thesis 0 | speed limit (clearance - margin) / this [s]; 0 = none |
+| ~slowdown_margin, ~min_speed | 0.02, 0.1 | clearance kept at the limit [m]; the limit's floor [m/s] |
 | ~min_radius, ~radius_step | 0.3, 0.2 | radius shrinking [m] |
 | ~rate | 10.0 | evaluations [Hz] |
 | ~max_costmap_age | 1.0 | older costmap -> hold position [s] |
@@ -22,8 +24,9 @@ costs, hysteresis, a preference for the previous direction, escape.  With
 
 Topics: subscribes ``subgoal``, ``pose``/``odom``, the costmap and its
 ``_updates`` (map_msgs/OccupancyGridUpdate); publishes ``setpoint``
-(PoseStamped), ``~status`` (String: clear, detour, stuck, hold, idle,
-disabled) and ``~rays`` (visualization_msgs/MarkerArray).
+(PoseStamped), ``~speed_limit`` (std_msgs/Float64 [m/s], with every
+set-point; 0 = no limit, as nav2's SpeedLimit), ``~status`` (String: clear,
+detour, stuck, hold, idle, disabled) and ``~rays`` (visualization_msgs/MarkerArray).
 """
 import math
 import threading
@@ -33,7 +36,7 @@ import rospy
 from geometry_msgs.msg import Point, PoseStamped
 from map_msgs.msg import OccupancyGridUpdate
 from nav_msgs.msg import OccupancyGrid, Odometry
-from std_msgs.msg import ColorRGBA, String
+from std_msgs.msg import ColorRGBA, Float64, String
 from visualization_msgs.msg import Marker, MarkerArray
 
 from omni_nav.core.grid_map import GridMap
@@ -45,7 +48,8 @@ from omni_nav.ros.params import ParamError, get_choice, get_float, run_node
 OVERRIDES = {'cost_threshold': 'cost_threshold', 'min_radius': 'min_radius_m',
              'radius_step': 'radius_step_m', 'max_radius': 'max_radius_m',
              'footprint_padding': 'footprint_padding_m', 'previous_weight': 'previous_weight',
-             'unknown_cost': 'unknown_cost'}
+             'unknown_cost': 'unknown_cost', 'slowdown_time': 'slowdown_time_s',
+             'slowdown_margin': 'slowdown_margin_m', 'min_speed': 'min_speed_m_s'}
 
 
 def vfh_params_from_ros(robot):
@@ -81,6 +85,7 @@ class VfhNode:
         self.pose = self.pose_time = None
         self.status = None
         self.setpoint_pub = rospy.Publisher('setpoint', PoseStamped, queue_size=1)
+        self.speed_limit_pub = rospy.Publisher('~speed_limit', Float64, queue_size=1)
         self.status_pub = rospy.Publisher('~status', String, queue_size=1, latch=True)
         self.rays_pub = rospy.Publisher('~rays', MarkerArray, queue_size=1)
         topic = rospy.get_param('~costmap_topic', 'local_costmap')
@@ -134,8 +139,9 @@ class VfhNode:
             self.status = status
             self.status_pub.publish(String(data=status))
 
-    def publish_setpoint(self, pose):
+    def publish_setpoint(self, pose, speed_limit=math.inf):
         self.setpoint_pub.publish(conv.pose_stamped(pose, self.frame_id, rospy.Time.now()))
+        self.speed_limit_pub.publish(Float64(data=speed_limit if math.isfinite(speed_limit) else 0.0))
 
     def on_timer(self, _event):
         now = rospy.get_time()
@@ -161,7 +167,7 @@ class VfhNode:
         if result.status == STUCK:
             rospy.logerr_throttle(2.0, 'vfh: no free direction down to %.2f m; holding position'
                                   % params.min_radius_m)
-        self.publish_setpoint(result.setpoint)
+        self.publish_setpoint(result.setpoint, result.speed_limit_m_s)
         self.publish_status(result.status)
         if self.rays_pub.get_num_connections() > 0:
             self.rays_pub.publish(self.markers(pose, result))
