@@ -66,7 +66,7 @@ demo: build
 	@$(ENV) roslaunch omni_nav demo.launch results_dir:=$(RESULTS)
 
 bench: build
-	@$(ENV) $(PYTHON) bench/run_all.py
+	@$(ENV) $(PYTHON) bench/run_all.py $(BENCH_ARGS)
 
 bench-full: build
 	@$(ENV) $(PYTHON) bench/run_all.py --full

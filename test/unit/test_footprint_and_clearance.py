@@ -145,3 +145,41 @@ def test_float32_resolution_keeps_the_whole_kernel():
     f32 = footprint_kernel(RECT, 0.0, float(np.float32(0.05)), 0.05)
     np.testing.assert_array_equal(exact, f32)
     assert exact.sum(axis=1).max() == 13             # x from -0.30 to 0.30 in 5 cm steps
+
+
+def test_static_layer_keeps_a_mapped_wall_the_lidar_cannot_see():
+    from omni_nav.core.local_costmap import LocalCostmap, LocalCostmapParams
+    static = np.zeros((100, 100), dtype=np.int8)
+    static[:, 60:62] = 100                            # a wall at x 3.0..3.1 in a 5 x 5 m map
+    static_map = GridMap(static, 0.05, (0.0, 0.0, 0.0))
+    cmap = LocalCostmap(LocalCostmapParams(width_m=4.0, height_m=4.0))
+    angles = np.linspace(-math.pi, math.pi, 360, endpoint=False)
+    no_return = np.full(angles.size, -np.inf)        # everything closer than range_min
+    cmap.update(no_return, angles, (2.5, 2.5, 0.0), (2.5, 2.5), now=0.0, range_min=0.28)
+    col, row = cmap.grid().world_to_cell(3.02, 2.5)
+    assert cmap.grid().data[row, col] == 0           # lidar only: the wall is not there
+    cmap.set_static(static_map)
+    cmap.update(no_return, angles, (2.5, 2.5, 0.0), (2.5, 2.5), now=0.1, range_min=0.28)
+    grid = cmap.grid()
+    col, row = grid.world_to_cell(3.02, 2.5)
+    assert grid.data[row, col] == 100
+    # Clearing beams (no return up to the raytrace range) do not remove it either.
+    cmap.update(np.full(angles.size, np.inf), angles, (2.5, 2.5, 0.0), (2.5, 2.5), now=0.2)
+    assert cmap.grid().data[row, col] == 100
+    cmap.set_static(None)
+    cmap.update(np.full(angles.size, np.inf), angles, (2.5, 2.5, 0.0), (2.5, 2.5), now=0.3)
+    assert cmap.grid().data[row, col] == 0
+
+
+def test_integrators_empty_under_a_speed_limit():
+    ctl = PositionController(ControllerParams(kp=(1.5, 1.5, 1.5), ki=(0.5, 0.5, 0.5)))
+    ctl.set_goal((0.1, 0.0, 0.0))
+    for _ in range(100):
+        ctl.update((0.0, 0.0, 0.0), 0.01)
+    assert ctl.pids[0].i_term > 0.04                # one second of a 0.1 m error
+    ctl.set_speed_limit(0.5)
+    ctl.update((0.0, 0.0, 0.0), 0.01)
+    assert ctl.pids[0].i_term == 0.0 and ctl.pids[1].i_term == 0.0
+    ctl.set_speed_limit(math.inf)
+    ctl.update((0.0, 0.0, 0.0), 0.01)
+    assert ctl.pids[0].i_term > 0.0                 # integrates again in the open

@@ -7,6 +7,11 @@ beams with no return clear up to ``raytrace_range_m``), mark the hit cells
 within ``obstacle_range_m``, optionally forget obstacles not seen for
 ``decay_time_s``, then inflate (``costmap.inflate``).  Output values are
 costmap_2d's OccupancyGrid values (0..100, -1 unknown).
+
+With a static map (``set_static``, costmap_2d's static layer) its occupied
+cells are lethal in the window too, whatever the scans say: a mapped wall
+closer than the lidar's range_min, or a thin one that grazing beams clear,
+does not vanish from under the VFH.
 """
 import math
 from dataclasses import dataclass, replace
@@ -61,6 +66,29 @@ class LocalCostmap:
         self.last_seen = np.zeros((self.rows, self.cols))
         self.costs = np.zeros((self.rows, self.cols), dtype=np.uint8)
         self._grid = None
+        self.static_map = None
+        self._static = (None, None)         # (window origin, static lethal mask in the window)
+
+    def set_static(self, grid, occupied_threshold=65):
+        """Use ``grid`` (GridMap, OccupancyGrid values) as the static layer; None removes it."""
+        self.static_map = None if grid is None else (grid, occupied_threshold)
+        self._static = (None, None)
+
+    def _static_window(self):
+        """The static map's occupied cells sampled at the window's cell centres (cached per origin)."""
+        if self.static_map is None:
+            return None
+        if self._static[0] != self.origin:
+            grid, threshold = self.static_map
+            res = self.params.resolution
+            xs = self.origin[0] + (np.arange(self.cols) + 0.5) * res
+            ys = self.origin[1] + (np.arange(self.rows) + 0.5) * res
+            col, row = grid.world_to_cell(*np.meshgrid(xs, ys))
+            inside = grid.in_bounds(col, row)
+            mask = np.zeros((self.rows, self.cols), dtype=bool)
+            mask[inside] = grid.data[row[inside], col[inside]] >= threshold
+            self._static = (self.origin, mask)
+        return self._static[1]
 
     def _roll_to(self, x, y):
         """Re-centre the window on (x, y), keeping what overlaps."""
@@ -111,7 +139,9 @@ class LocalCostmap:
         if p.decay_time_s > 0:
             self.obstacle &= (now - self.last_seen) <= p.decay_time_s
         unknown = ~self.known if p.track_unknown else np.zeros_like(self.known)
-        self.costs = cm.inflate(self.obstacle, unknown, res, p.inscribed_radius_m,
+        static = self._static_window()
+        lethal = self.obstacle if static is None else self.obstacle | static
+        self.costs = cm.inflate(lethal, unknown, res, p.inscribed_radius_m,
                                 p.inflation_radius_m, p.cost_scaling_factor)
         self._grid = None
 

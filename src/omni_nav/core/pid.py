@@ -76,14 +76,14 @@ class PID:
         """Swap gains, keeping the integrator (bumpless for small changes)."""
         self.gains = gains.validate()
 
-    def compute(self, error, dt):
-        """Raw (unsaturated) output for ``error`` after ``dt`` seconds."""
+    def compute(self, error, dt, integrate=True):
+        """Raw (unsaturated) output for ``error`` after ``dt`` seconds; ``integrate`` False holds the integrator."""
         if dt <= 0 or not math.isfinite(dt):
             raise ValueError('dt must be a positive finite number, got %r' % dt)
         g = self.gains
         prev = error if self._prev_error is None else self._prev_error
         self.p_term = g.kp * error
-        if g.ki > 0 and (g.integral_zone <= 0 or abs(error) <= g.integral_zone):
+        if integrate and g.ki > 0 and (g.integral_zone <= 0 or abs(error) <= g.integral_zone):
             self.i_term += g.ki * dt * 0.5 * (error + prev)
         if g.kd > 0:
             tf = g.kd / (g.kp * g.n_filter)

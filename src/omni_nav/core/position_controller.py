@@ -208,7 +208,12 @@ class PositionController:
                         and math.hypot(ex, ey) > p.switch_distance_m)
         heading_error = angle_diff(math.atan2(ey, ex), pose.theta) if differential else etheta
         sx, sy = saturate_error(ex, ey, p.error_saturation_m)
-        raw = [self.pids[0].compute(sx, dt), self.pids[1].compute(sy, dt),
+        # Under a clearance speed limit the x/y integrators are emptied: near obstacles the
+        # robot must move along the line the VFH checked, not along an integral of old errors.
+        integrate = self.speed_limit >= p.max_linear_m_s
+        if not integrate:
+            self.pids[0].i_term = self.pids[1].i_term = 0.0
+        raw = [self.pids[0].compute(sx, dt, integrate), self.pids[1].compute(sy, dt, integrate),
                self.pids[2].compute(heading_error, dt)]
         vx, vy = saturate_linear(raw[0], raw[1], min(p.max_linear_m_s, self.speed_limit), p.saturation_mode)
         wz = max(-p.max_angular_rad_s, min(p.max_angular_rad_s, raw[2]))

@@ -150,6 +150,7 @@ class _Stack:
         self.planner.set_map(scenario.world.static_map)
         self.horizon = SpatialHorizon(self.nav.horizon)
         self.costmap = LocalCostmap(self.nav.costmap)
+        self.costmap.set_static(scenario.world.static_map)
         self.vfh = VfhFilter(self.nav.vfh)
         self.have_costmap = False
         self.failures = 0

@@ -9,9 +9,11 @@
 | ~decay_time | 0.0 | forget obstacles unseen for [s], 0 = never |
 | ~track_unknown | false | never-seen cells -1 (true) or free |
 | ~publish_rate | 7.0 | OccupancyGrid rate [Hz] |
+| ~static_layer | true | the occupied cells of ``map`` are lethal in the window too (costmap_2d's static layer) |
 | ~frame_id, ~base_frame | map, base_link | fixed frame and robot frame |
 
-Topics: subscribes ``scan`` (LaserScan); tf fixed frame -> laser and base
+Topics: subscribes ``scan`` (LaserScan) and, with ``~static_layer``, ``map``
+(OccupancyGrid, in the fixed frame); tf fixed frame -> laser and base
 frame; publishes ``local_costmap`` (nav_msgs/OccupancyGrid with costmap_2d's
 0..100 / -1 values, in the fixed frame).  A scan that is empty or holds no
 valid range is skipped with a throttled warning.
@@ -55,6 +57,8 @@ class LocalCostmapNode:
         self.stamp = None
         self.pub = rospy.Publisher('local_costmap', OccupancyGrid, queue_size=1)
         rospy.Subscriber('scan', LaserScan, self.on_scan, queue_size=1)
+        if rospy.get_param('~static_layer', True):
+            rospy.Subscriber('map', OccupancyGrid, self.on_map, queue_size=1)
         rospy.Timer(rospy.Duration(1.0 / get_float('publish_rate', 7.0, minimum=0.1)), self.on_timer)
 
     def on_scan(self, msg):
@@ -74,6 +78,14 @@ class LocalCostmapNode:
         with self.lock:
             self.costmap.update(ranges, angles, laser, robot[:2], msg.header.stamp.to_sec(), msg.range_min)
             self.stamp = msg.header.stamp
+
+    def on_map(self, msg):
+        if msg.header.frame_id.lstrip('/') not in ('', self.frames.fixed_frame):
+            rospy.logwarn('local_costmap: map in frame %r, expected %r; static layer not used'
+                          % (msg.header.frame_id, self.frames.fixed_frame))
+            return
+        with self.lock:
+            self.costmap.set_static(conv.grid_from_msg(msg))
 
     def on_timer(self, _event):
         with self.lock:
