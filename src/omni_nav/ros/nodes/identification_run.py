@@ -15,10 +15,13 @@ does) and run ``estimate_model`` on the bag.
 | ~step_time | 2.0 | longest step [s] |
 | ~rest_time | 1.5 | zero command between steps [s] |
 | ~axes | [x, y, theta] | axes to test |
+| ~pose_wait, ~max_retries | 5.0, 3 | stale pose: wait for it this long [s]; repeat a step at most this often |
 
 Topics: subscribes ``pose`` (to turn the world-frame step into base_link
-commands); publishes ``cmd_vel`` and ``~done`` (std_msgs/Bool, latched, at the end).  It stops (zero command) and exits
-non-zero when the pose goes stale for 0.2 s.
+commands); publishes ``cmd_vel`` and ``~done`` (std_msgs/Bool, latched, at the end).  When the pose goes
+stale for 0.2 s it stops (zero command), waits up to ``~pose_wait`` (5 s) for poses to return and
+repeats the interrupted step after a rest (its data would be cut short); a pose that does not
+return, or ``~max_retries`` (3) interrupted steps, stop the run with a non-zero exit.
 """
 import rospy
 from geometry_msgs.msg import PoseStamped, Twist
@@ -40,6 +43,8 @@ class IdentificationRun:
         self.step_time = get_float('step_time', 2.0, minimum=0.2)
         self.rest_time = get_float('rest_time', 1.5, minimum=0.2)
         self.axes = list(rospy.get_param('~axes', ['x', 'y', 'theta']))
+        self.pose_wait = get_float('pose_wait', 5.0, minimum=0.1)
+        self.retries = int(rospy.get_param('~max_retries', 3))
         self.pose = self.pose_time = None
         self.pub = rospy.Publisher('cmd_vel', Twist, queue_size=10)
         self.done_pub = rospy.Publisher('~done', Bool, queue_size=1, latch=True)
@@ -50,20 +55,36 @@ class IdentificationRun:
         if pose.is_finite():
             self.pose, self.pose_time = pose, rospy.get_time()
 
+    def fresh(self):
+        return self.pose is not None and rospy.get_time() - self.pose_time <= 0.2
+
     def hold(self, world_twist, duration):
+        """Command ``world_twist`` for ``duration``; False (robot stopped) if the pose went stale."""
         rate = rospy.Rate(50.0)
         end = rospy.get_time() + duration
         while not rospy.is_shutdown() and rospy.get_time() < end:
-            if self.pose is None or rospy.get_time() - self.pose_time > 0.2:
+            if not self.fresh():
                 self.pub.publish(Twist())
-                raise RuntimeError('pose stale for 0.2 s: stopped')
+                return False
             self.pub.publish(conv.twist_msg(world_to_body(world_twist, self.pose.theta)))
             rate.sleep()
+        return True
+
+    def step(self, world_twist, duration):
+        """One step and its rest, repeated after a stale pose."""
+        for _ in range(self.retries + 1):
+            if self.hold(world_twist, duration) and self.hold((0.0, 0.0, 0.0), self.rest_time):
+                return
+            rospy.logwarn('identification_run: pose stale for 0.2 s: stopped; the step is repeated')
+            if not wait_until(self.fresh, self.pose_wait):
+                raise RuntimeError('pose stale for %.1f s: stopped' % self.pose_wait)
+            self.hold((0.0, 0.0, 0.0), self.rest_time)      # at rest before the repeat
+        raise RuntimeError('a step was interrupted %d times: stopped' % (self.retries + 1))
 
     def run(self):
         if not wait_until(lambda: self.pose is not None, 20.0):
             raise RuntimeError('no pose on %s' % rospy.resolve_name('pose'))
-        self.hold((0.0, 0.0, 0.0), self.rest_time)
+        self.step((0.0, 0.0, 0.0), 0.0)
         sign = 1.0
         for axis in self.axes:
             speeds = self.angular if axis == 'theta' else self.linear
@@ -73,8 +94,7 @@ class IdentificationRun:
                 twist = [0.0, 0.0, 0.0]
                 twist[('x', 'y', 'theta').index(axis)] = sign * speed
                 rospy.loginfo('identification_run: %s step at %+.2f for %.2f s', axis, sign * speed, duration)
-                self.hold(tuple(twist), duration)
-                self.hold((0.0, 0.0, 0.0), self.rest_time)
+                self.step(tuple(twist), duration)
                 sign = -sign
         self.pub.publish(Twist())
         self.done_pub.publish(Bool(data=True))
