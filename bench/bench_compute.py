@@ -15,9 +15,11 @@ import numpy as np
 from bench_common import header, median_time, shared_dir
 
 from omni_nav.core.costmap import inflate
+from omni_nav.core.grid_map import GridMap
 from omni_nav.core.grid_search import search
 from omni_nav.core.local_costmap import LocalCostmap, LocalCostmapParams
 from omni_nav.core.movingai import read_map, read_scen
+from omni_nav.core.planner import GlobalPlanner, PlannerParams
 from omni_nav.core.position_controller import ControllerParams, PositionController
 from omni_nav.core.robot import load_robot
 from omni_nav.core.thesis_experiments import EXPERIMENTS
@@ -60,11 +62,29 @@ def random_map(seed=7, size=1000, rectangles=250):
         lethal[r:r + h, c:c + w] = True
     lethal[:30, :30] = lethal[-30:, -30:] = False
     costs = inflate(lethal, np.zeros_like(lethal), 0.05, 0.25, 0.55, 10.0)
-    return np.where(costs >= 253, -1.0, 1.0 + 3.0 * costs / 50.0), costs
+    return np.where(costs >= 253, -1.0, 1.0 + 3.0 * costs / 50.0), lethal
+
+
+def planner_footprint_1000():
+    """GlobalPlanner on the same map: cost update (a new heading or observed obstacles) and
+    one make_plan, inflating the inscribed circle vs the mecanum footprint's configuration space."""
+    _, lethal = random_map()
+    grid = GridMap(np.where(lethal, 100, 0).astype(np.int8), 0.05, (0.0, 0.0, 0.0))
+    robot = load_robot('mecanum')
+    out = []
+    for label, footprint in (('inscribed circle (GlobalPlanner)', ()),
+                             ('mecanum footprint C-space', tuple(robot.footprint))):
+        planner = GlobalPlanner(PlannerParams(inscribed_radius_m=robot.inscribed_radius_m + 0.05,
+                                              footprint=footprint))
+        planner.set_map(grid)
+        update = median_time(lambda: planner.set_params(planner.params), 1, repeat=5)
+        plan = median_time(lambda: planner.plan((0.5, 0.5, 0.0), (49.45, 49.45, 0.0)), 1, repeat=5)
+        out.append((label, update, plan, planner.plan((0.5, 0.5, 0.0), (49.45, 49.45, 0.0)).length_m))
+    return out
 
 
 def planners_1000():
-    mult, costs = random_map()
+    mult, _ = random_map()
     start, goal = (10, 10), (989, 989)
     search(mult, start, goal)    # compile
     out = []
@@ -139,6 +159,13 @@ def main():
     for label, t, cost, expanded in planners_1000():
         print('| %s | %.1f | %.1f | %s |' % (label, t * 1e3, cost, expanded if expanded is not None else '-'))
     print('| C++ GlobalPlanner / navfn (issue figures, not measured here) | 45 / 29 | | |')
+    print('\n### GlobalPlanner on that map: inscribed circle vs footprint configuration space\n')
+    print('Cost update = what a new start heading or a merge of observed obstacles costs; make_plan = A*, '
+          'shortcuts and resampling, corner to corner.\n')
+    print('| lethal zone | cost update [ms] | make_plan [ms] | path length [m] |')
+    print('|---|---|---|---|')
+    for label, update, plan, length in planner_footprint_1000():
+        print('| %s | %.0f | %.0f | %.2f |' % (label, update * 1e3, plan * 1e3, length))
     vec, loop, vfh, scan, update = vfh_timing()
     ctrl, wall, sim = controller_and_runner()
     print('\n### Per-cycle costs\n')
