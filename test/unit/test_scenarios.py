@@ -58,3 +58,32 @@ def test_unreachable_goal_is_aborted_with_reason():
                                 timeout_s=20.0))
     assert not run.reached
     assert run.failure.startswith('goal_blocked')
+
+
+@pytest.mark.parametrize('index', [24, 114, 186, 258])
+def test_barn_worlds_the_first_version_failed(index):
+    """BARN protocol (1 m success radius, 100 s): collisions in 186 and 258, time-outs in 24 and 114."""
+    from omni_nav.sim.barn import SUCCESS_RADIUS_M, TIME_LIMIT_S, barn_dir, load_barn
+    if not os.path.isdir(barn_dir()):
+        pytest.skip('BARN data not found at %s' % barn_dir())
+    robot = load_robot('mecanum')
+    case = load_barn(index)
+    run = run_scenario(Scenario(robot, case.start, [case.goal], world=case.world,
+                                nav=nav_config(robot, 'improved'), timeout_s=TIME_LIMIT_S,
+                                success_radius_m=SUCCESS_RADIUS_M, settle_after_s=0.0,
+                                params=ControllerParams(kp=(2.0, 2.0, 2.0)), stop_on_collision=True))
+    assert run.collisions == 0
+    assert run.reached, run.failure
+
+
+def test_pi_on_the_course_passes_the_wall_tips():
+    """PI with an integral zone on the S-shape course: it once drove into a wall tip
+    closer than the lidar's range_min (now kept by the static layer, integrators emptied
+    under the speed limit)."""
+    robot = load_robot('mecanum')
+    world = load_world(os.path.join(MAPS, 'world_course.yaml'))
+    run = run_scenario(Scenario(robot, world.start, [world.goal], world=world,
+                                nav=nav_config(robot, 'improved'), timeout_s=60.0,
+                                params=ControllerParams(kp=(1.5,) * 3, ki=(0.5,) * 3, integral_zone_m=0.15)))
+    assert run.reached, run.failure
+    assert run.collisions == 0
