@@ -72,6 +72,10 @@ class PID:
         self._last_dt = 0.0
         self._last_raw = 0.0
 
+    def reset_integral(self):
+        """Zero the integrator only."""
+        self.i_term = 0.0
+
     def set_gains(self, gains):
         """Swap gains, keeping the integrator (bumpless for small changes)."""
         self.gains = gains.validate()

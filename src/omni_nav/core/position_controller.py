@@ -212,7 +212,8 @@ class PositionController:
         # robot must move along the line the VFH checked, not along an integral of old errors.
         integrate = self.speed_limit >= p.max_linear_m_s
         if not integrate:
-            self.pids[0].i_term = self.pids[1].i_term = 0.0
+            self.pids[0].reset_integral()
+            self.pids[1].reset_integral()
         raw = [self.pids[0].compute(sx, dt, integrate), self.pids[1].compute(sy, dt, integrate),
                self.pids[2].compute(heading_error, dt)]
         vx, vy = saturate_linear(raw[0], raw[1], min(p.max_linear_m_s, self.speed_limit), p.saturation_mode)
