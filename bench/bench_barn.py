@@ -23,7 +23,8 @@ from omni_nav.core.position_controller import ControllerParams
 from omni_nav.core.robot import load_robot
 from omni_nav.sim.barn import TIME_LIMIT_S, SUCCESS_RADIUS_M, barn_indices, load_barn
 from omni_nav.sim.faults import Faults
-from omni_nav.sim.runner import Scenario, nav_config, run_scenario
+from omni_nav.core.navigation import nav_params
+from omni_nav.sim.runner import Scenario, run_scenario
 
 DWA = {'success': 88.0, 'collision': 4.8, 'timeout': 7.2, 'time': 33.47, 'score': 0.1693}
 NO_LIMIT = 'improved, no speed limit'
@@ -34,26 +35,22 @@ VARIANTS = ['thesis'] + SINGLES + ['improved', NO_LIMIT, 'improved' + LATE, NO_L
 
 
 def variant_config(robot, name):
-    """The NavConfig of a variant: thesis, one improvement, or all."""
-    thesis, improved = nav_config(robot, 'thesis'), nav_config(robot, 'improved')
+    """The NavParams of a variant: thesis, one improvement, or all."""
+    thesis, improved = nav_params(robot, 'thesis'), nav_params(robot, 'improved')
     name = name.replace(LATE, '')
     if name == 'thesis':
         return thesis
     if name == 'improved':
         return improved
     if name == NO_LIMIT:
-        improved.vfh = improved.vfh.with_values(slowdown_time_s=0.0)
-        return improved
+        return improved.with_values(vfh=improved.vfh.with_values(slowdown_time_s=0.0))
     if name == '+footprint':
-        thesis.vfh = thesis.vfh.with_values(footprint=improved.vfh.footprint, cost_threshold=99.0,
-                                            cost_threshold_low=85.0, escape=True)
-        return thesis
+        return thesis.with_values(vfh=thesis.vfh.with_values(
+            footprint=improved.vfh.footprint, cost_threshold=99.0, cost_threshold_low=85.0, escape=True))
     if name == '+hysteresis':
-        thesis.vfh = thesis.vfh.with_values(hysteresis=True, previous_weight=0.5)
-        return thesis
+        return thesis.with_values(vfh=thesis.vfh.with_values(hysteresis=True, previous_weight=0.5))
     if name == '+replanning':
-        thesis.replan_on_obstacles = thesis.line_of_sight = True
-        return thesis
+        return thesis.with_values(observed_obstacles=True, line_of_sight=True, replan_on_blocked=True)
     raise ValueError(name)
 
 

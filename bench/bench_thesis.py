@@ -16,7 +16,8 @@ from bench_common import header
 from omni_nav.core.position_controller import ControllerParams
 from omni_nav.core.robot import load_robot
 from omni_nav.core.thesis_experiments import EXPERIMENTS, MECANUM_WAYPOINTS
-from omni_nav.sim.runner import Scenario, nav_config, run_scenario
+from omni_nav.core.navigation import nav_params
+from omni_nav.sim.runner import Scenario, run_scenario
 from omni_nav.sim.world import load_world
 from omni_nav.tools.step_analysis import AXES, axis_metrics
 
@@ -68,7 +69,7 @@ def lookahead():
     curves = []
     for mode in ('continuous', 'stepwise'):
         for L in (0.5, 1.0, 1.5, 2.0, 2.5):
-            nav = nav_config(robot, 'improved', lookahead_m=L, mode=mode, subgoal_reached_m=min(0.3, L / 2))
+            nav = nav_params(robot, 'improved', lookahead_m=L, mode=mode, subgoal_reached_m=min(0.3, L / 2))
             run = run_scenario(Scenario(robot, world.start, [world.goal], world=world, nav=nav, timeout_s=90.0,
                                         params=ControllerParams(kp=(2.0,) * 3)))
             mean, worst = run.path_tracking_error()
@@ -90,7 +91,7 @@ def obstacles():
             runs = []
             for stack in ('thesis', 'improved'):
                 run = run_scenario(Scenario(robot, world.start, [world.goal], world=world,
-                                            nav=nav_config(robot, stack), timeout_s=60.0,
+                                            nav=nav_params(robot, stack), timeout_s=60.0,
                                             params=ControllerParams(kp=(2.0,) * 3)))
                 runs.append((stack, run))
                 print('| %s | %s | %s | %s | %.1f | %d | %.3f | %d | %d |' % (
@@ -115,7 +116,7 @@ def path_following():
                                   ('PI, Kp 1.5, Ki 0.5, integral zone 0.15',
                                    ControllerParams(kp=(1.5,) * 3, ki=(0.5,) * 3, integral_zone_m=0.15))):
                 run = run_scenario(Scenario(robot, start or world.start, [goal or world.goal], world=world,
-                                            nav=nav_config(robot, 'improved'), params=params, timeout_s=60.0))
+                                            nav=nav_params(robot, 'improved'), params=params, timeout_s=60.0))
                 mean, worst = run.path_tracking_error()
                 thesis = 'about 0.03 (PI)' if 'PI' in label else 'not satisfactory (Fig. 6.15)'
                 print('| %s | %s | %s | %s | %.1f | %.3f / %.3f | %s |'

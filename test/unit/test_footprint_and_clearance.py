@@ -4,7 +4,7 @@ import math
 import numpy as np
 import pytest
 
-from omni_nav.core.footprint import ConfigurationSpace, footprint_clearance
+from omni_nav.core.footprint import ConfigurationSpace, cspace_clearance
 from omni_nav.core.geometry import Pose2D
 from omni_nav.core.grid_map import GridMap
 from omni_nav.core.planner import GlobalPlanner, PlannerParams, PlanningError
@@ -36,14 +36,14 @@ def test_cache_recomputes_for_a_new_array_and_reuses_the_same_one():
     assert space.values(again, 0.0, 0.05)[61, 61] == 100
 
 
-def test_footprint_clearance_measures_the_gap_to_a_wall():
+def test_cspace_clearance_measures_the_gap_to_a_wall():
     grid = grid_with([(slice(0, 80), slice(50, 52))])        # wall face at x = 2.50 m
     space = ConfigurationSpace(RECT)
     values = space.values(grid, 0.0, 0.05)
     # Front edge at x + 0.25; at x = 2.0 the gap is 0.25 m (within one cell).
-    assert footprint_clearance(values, grid, (2.0, 2.0), 0.05) == pytest.approx(0.25, abs=0.051)
-    assert footprint_clearance(values, grid, (2.22, 2.0), 0.05) == 0.0       # inside the padding
-    assert footprint_clearance(values, grid, (0.5, 2.0), 0.05) == math.inf   # nothing within 1 m
+    assert cspace_clearance(values, grid, (2.0, 2.0), 0.05) == pytest.approx(0.25, abs=0.051)
+    assert cspace_clearance(values, grid, (2.22, 2.0), 0.05) == 0.0       # inside the padding
+    assert cspace_clearance(values, grid, (0.5, 2.0), 0.05) == math.inf   # nothing within 1 m
 
 
 def test_speed_limit_grows_with_clearance_and_never_stops_the_robot():

@@ -8,7 +8,7 @@ import pytest
 from omni_nav.core.grid_map import GridMap, MapLoadError, image_to_occupancy, load_map_yaml
 from omni_nav.sim.barn import barn_dir, barn_indices, load_barn
 from omni_nav.sim.lidar import Lidar, LidarSpec
-from omni_nav.sim.world import (Obstacle, World, WorldError, footprint_clearance, footprint_collides,
+from omni_nav.sim.world import (Obstacle, World, WorldError, world_clearance, footprint_collides,
                                 load_world)
 
 MAPS = os.path.join(os.path.dirname(__file__), '..', '..', 'maps')
@@ -132,12 +132,12 @@ def test_collision_touching_and_not():
     world = box_world([Obstacle('polygon', points=[(1.0, -1.0), (2.0, -1.0), (2.0, 1.0), (1.0, 1.0)])])
     square = [(0.3, 0.3), (-0.3, 0.3), (-0.3, -0.3), (0.3, -0.3)]
     assert not footprint_collides(world, square, (0.5, 0.0, 0.0))     # 0.2 m gap
-    assert footprint_clearance(world, square, (0.5, 0.0, 0.0)) == pytest.approx(0.2, abs=0.05)
+    assert world_clearance(world, square, (0.5, 0.0, 0.0)) == pytest.approx(0.2, abs=0.05)
     assert footprint_collides(world, square, (0.75, 0.0, 0.0))          # overlaps by 5 cm
     # Rotated by 45 deg the corner reaches 0.42 m: collides at 0.62 m from the face.
     assert footprint_collides(world, square, (0.62, 0.0, math.pi / 4))
     assert not footprint_collides(world, square, (0.62, 0.0, 0.0))
-    assert footprint_clearance(world, square, (0.75, 0.0, 0.0)) == 0.0
+    assert world_clearance(world, square, (0.75, 0.0, 0.0)) == 0.0
 
 
 def test_barn_world():

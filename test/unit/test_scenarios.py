@@ -1,11 +1,13 @@
 """Closed-loop headless runs of thesis section 6.3: obstacles and path following."""
 import os
 
+import numpy as np
 import pytest
 
 from omni_nav.core.position_controller import ControllerParams
 from omni_nav.core.robot import load_robot
-from omni_nav.sim.runner import Scenario, nav_config, run_scenario
+from omni_nav.core.navigation import nav_params
+from omni_nav.sim.runner import Scenario, run_scenario
 from omni_nav.sim.world import load_world
 
 MAPS = os.path.join(os.path.dirname(__file__), '..', '..', 'maps')
@@ -18,7 +20,7 @@ def test_obstacle_scenarios_reach_goal_without_collision(robot_name, world_name)
     world = load_world(os.path.join(MAPS, 'world_%s.yaml' % world_name))
     kp = 2.0                       # the thesis lowered the mecanum Kp to 2 with VFH
     run = run_scenario(Scenario(robot, world.start, [world.goal], world=world,
-                                nav=nav_config(robot, 'improved'), timeout_s=60.0,
+                                nav=nav_params(robot, 'improved'), timeout_s=60.0,
                                 params=ControllerParams(kp=(kp, kp, kp))))
     assert run.reached, run.failure
     assert run.collisions == 0
@@ -32,28 +34,33 @@ def test_path_following_with_integral_action_under_3_cm(robot_name):
     world = load_world(os.path.join(MAPS, 'world_arena.yaml'))
     params = ControllerParams(kp=(1.5, 1.5, 1.5), ki=(0.5, 0.5, 0.5))
     run = run_scenario(Scenario(robot, (-2.5, -2.6, 0.0), [(3.0, 0.5, 0.0)], world=world,
-                                nav=nav_config(robot, 'improved'), params=params))
+                                nav=nav_params(robot, 'improved'), params=params))
     assert run.reached
     mean_err, _ = run.path_tracking_error()
     assert mean_err < 0.03
 
 
-def test_the_thesis_vfh_holds_position_when_stuck():
-    """The literal thesis filter may stop; it must hold still, never collide."""
+def test_the_thesis_vfh_oscillates_in_front_of_the_obstacle_without_touching_it():
+    """Section 6.3.1 as written: the alternating left/right scan flips sides every cycle
+    in front of a wide obstacle (the oscillation the thesis names as its limit)."""
     robot = load_robot('mecanum')
     world = load_world(os.path.join(MAPS, 'world_single_obstacle.yaml'))
     run = run_scenario(Scenario(robot, world.start, [world.goal], world=world,
-                                nav=nav_config(robot, 'thesis'), timeout_s=20.0))
+                                nav=nav_params(robot, 'thesis'), timeout_s=20.0))
+    assert not run.reached
     assert run.collisions == 0
-    if not run.reached:
-        assert run.stuck_events > 0
+    late = run.t > 5.0
+    front_x = min(x for x, _ in world.obstacles[0].points)
+    assert run.pose[late, 0].max() < front_x              # it never gets past the obstacle's face
+    vy = run.cmd_body[late, 1]
+    flips = np.count_nonzero(np.diff(np.sign(vy[np.abs(vy) > 0.5])) != 0)
+    assert flips >= 10                                     # full-speed side changes, 15 s
 
 
 def test_unreachable_goal_is_aborted_with_reason():
     robot = load_robot('omni')
     world = load_world(os.path.join(MAPS, 'world_arena.yaml'))
-    nav = nav_config(robot, 'improved')
-    nav.goal_tolerance_m = 0.0
+    nav = nav_params(robot, 'improved').with_values(goal_tolerance_m=0.0)
     run = run_scenario(Scenario(robot, (0.0, -1.0, 0.0), [(4.45, -1.0, 0.0)], world=world, nav=nav,
                                 timeout_s=20.0))
     assert not run.reached
@@ -69,7 +76,7 @@ def test_barn_worlds_the_first_version_failed(index):
     robot = load_robot('mecanum')
     case = load_barn(index)
     run = run_scenario(Scenario(robot, case.start, [case.goal], world=case.world,
-                                nav=nav_config(robot, 'improved'), timeout_s=TIME_LIMIT_S,
+                                nav=nav_params(robot, 'improved'), timeout_s=TIME_LIMIT_S,
                                 success_radius_m=SUCCESS_RADIUS_M, settle_after_s=0.0,
                                 params=ControllerParams(kp=(2.0, 2.0, 2.0)), stop_on_collision=True))
     assert run.collisions == 0
@@ -83,7 +90,7 @@ def test_pi_on_the_course_passes_the_wall_tips():
     robot = load_robot('mecanum')
     world = load_world(os.path.join(MAPS, 'world_course.yaml'))
     run = run_scenario(Scenario(robot, world.start, [world.goal], world=world,
-                                nav=nav_config(robot, 'improved'), timeout_s=60.0,
+                                nav=nav_params(robot, 'improved'), timeout_s=60.0,
                                 params=ControllerParams(kp=(1.5,) * 3, ki=(0.5,) * 3, integral_zone_m=0.15)))
     assert run.reached, run.failure
     assert run.collisions == 0

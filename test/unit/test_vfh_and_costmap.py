@@ -97,17 +97,41 @@ def test_disabled_passes_through():
     assert res.status == CLEAR and tuple(res.setpoint) == (2.2, 1.5, 0.0)
 
 
+def admissible_and_remember(vfh, costs, angles):
+    admissible, (bins, blocked) = vfh._admissible(costs, angles)
+    vfh.blocked_memory[bins] = blocked
+    return admissible.tolist()
+
+
 def test_hysteresis_keeps_a_direction_state_between_thresholds():
     vfh = VfhFilter(VfhParams(hysteresis=True, cost_threshold=50, cost_threshold_low=30))
     angles = np.array([-math.pi, -math.pi / 2, 0.0, math.pi / 2])
     vfh.set_params(vfh.params.with_values(n_directions=4))
-    assert vfh._admissible(np.array([60.0, 40.0, 20.0, 40.0]), angles).tolist() == \
+    assert admissible_and_remember(vfh, np.array([60.0, 40.0, 20.0, 40.0]), angles) == \
         [False, True, True, True]
     # 60 -> 40: stays blocked (between thresholds); 40 -> 20 frees; 20 -> 40 stays free.
-    assert vfh._admissible(np.array([40.0, 40.0, 40.0, 60.0]), angles).tolist() == \
+    assert admissible_and_remember(vfh, np.array([40.0, 40.0, 40.0, 60.0]), angles) == \
         [False, True, True, False]
-    assert vfh._admissible(np.array([20.0, 40.0, 40.0, 40.0]), angles).tolist() == \
+    assert admissible_and_remember(vfh, np.array([20.0, 40.0, 40.0, 40.0]), angles) == \
         [True, True, True, False]
+
+
+def test_hysteresis_memory_is_not_carried_from_a_longer_radius_to_a_shorter_one():
+    """A lethal ring at 1.5 m blocks every line of the 2 m circle; inside it the cells cost 40
+    (between the thresholds), never blocked at any shorter radius: the filter must find a
+    direction there, not inherit 'blocked' from the radius it just gave up."""
+    size, res = 100, 0.05
+    ys, xs = (np.mgrid[0:size, 0:size] + 0.5) * res - 2.5
+    d = np.hypot(xs, ys)
+    data = np.zeros((size, size), dtype=np.int8)
+    data[d <= 1.0] = 40
+    data[(d >= 1.5) & (d <= 1.6)] = 100
+    grid = GridMap(data, res, (-2.5, -2.5, 0.0))
+    vfh = VfhFilter(VfhParams(hysteresis=True, cost_threshold=50, cost_threshold_low=30))
+    for _ in range(3):
+        res_ = vfh.filter(grid, (0.0, 0.0, 0.0), (2.0, 0.0, 0.0))
+        assert res_.status == DETOUR and res_.radius_m < 1.5
+    assert not vfh.blocked_memory.any()
 
 
 def test_previous_direction_preference_stops_side_flipping():

@@ -16,6 +16,11 @@ INSCRIBED = 253
 LETHAL = 254
 NO_INFORMATION = 255
 
+# OccupancyGrid values: a static map cell at or above MAP_OCCUPIED is an obstacle (map_server's
+# default occupied_thresh 0.65; its trinary mode writes 100); OCCUPANCY_LETHAL is costmap_2d's lethal.
+MAP_OCCUPIED = 65
+OCCUPANCY_LETHAL = 100
+
 # OccupancyGrid value of each internal cost (costmap_2d_publisher's table).
 TRANSLATION = np.array([0] + [1 + (97 * (c - 1)) // 251 for c in range(1, 253)] + [99, 100, -1],
                        dtype=np.int8)
@@ -60,14 +65,3 @@ def from_occupancy(values, lethal_threshold=100):
     costs[values >= lethal_threshold] = LETHAL
     costs[values < 0] = NO_INFORMATION
     return costs
-
-
-def inflate_map(grid_values, resolution, inscribed_radius, inflation_radius, cost_scaling_factor,
-                occupied_threshold=65):
-    """A static map (OccupancyGrid values) -> internal costs, like costmap_2d's static+inflation layers.
-
-    Cells >= occupied_threshold are lethal (map_server trinary gives 100).
-    """
-    values = np.asarray(grid_values)
-    return inflate(values >= occupied_threshold, values < 0, resolution, inscribed_radius,
-                   inflation_radius, cost_scaling_factor)

@@ -11,6 +11,8 @@ import math
 import numpy as np
 from scipy import ndimage
 
+from omni_nav.core.costmap import OCCUPANCY_LETHAL
+
 
 def footprint_kernel(footprint, theta, resolution, padding):
     """Cells covered by the padded footprint rotated by ``theta``: a centred boolean kernel."""
@@ -32,7 +34,7 @@ def footprint_kernel(footprint, theta, resolution, padding):
     return inside
 
 
-def footprint_values(values, resolution, footprint, theta, padding, lethal=100):
+def footprint_values(values, resolution, footprint, theta, padding, lethal=OCCUPANCY_LETHAL):
     """Costmap values with every cell where the footprint would hit a lethal cell set to 100.
 
     The footprint is assumed point-symmetric about base_link (the robots' rectangles are),
@@ -43,11 +45,11 @@ def footprint_values(values, resolution, footprint, theta, padding, lethal=100):
     kernel = footprint_kernel(footprint, theta, resolution, padding)
     blocked = ndimage.binary_dilation(values >= lethal, structure=kernel)
     out = values.copy()
-    out[blocked] = 100
+    out[blocked] = OCCUPANCY_LETHAL
     return out
 
 
-def footprint_clearance(values, costmap, xy, padding, reach_m=1.0):
+def cspace_clearance(values, costmap, xy, padding, reach_m=1.0):
     """Distance [m] from the footprint at ``xy`` to the nearest obstacle, from C-space values.
 
     ``values`` is the configuration space of the footprint padded by
@@ -60,7 +62,7 @@ def footprint_clearance(values, costmap, xy, padding, reach_m=1.0):
     n = int(math.ceil(reach_m / res))
     r0, c0 = max(row - n, 0), max(col - n, 0)
     patch = values[r0:max(row + n + 1, 0), c0:max(col + n + 1, 0)]
-    rows, cols = np.nonzero(patch >= 100)
+    rows, cols = np.nonzero(patch >= OCCUPANCY_LETHAL)
     if rows.size == 0:
         return math.inf
     cx = costmap.origin[0] + (c0 + cols + 0.5) * res

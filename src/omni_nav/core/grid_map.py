@@ -23,6 +23,12 @@ LETHAL = 100
 UNKNOWN = -1
 
 
+def cell_index(coord, origin, resolution):
+    """Index along one axis of the cell holding world coordinate(s) ``coord`` (cells are
+    [origin + i res, origin + (i + 1) res))."""
+    return np.floor((np.asarray(coord, dtype=float) - origin) / resolution).astype(np.int64)
+
+
 class MapLoadError(ValueError):
     """A map YAML or image cannot be used; the message names file and problem."""
 
@@ -45,9 +51,7 @@ class GridMap:
 
     def world_to_cell(self, x, y):
         """(col, row) integer indices of the cell holding world point (x, y)."""
-        col = np.floor((np.asarray(x) - self.origin[0]) / self.resolution).astype(int)
-        row = np.floor((np.asarray(y) - self.origin[1]) / self.resolution).astype(int)
-        return col, row
+        return cell_index(x, self.origin[0], self.resolution), cell_index(y, self.origin[1], self.resolution)
 
     def cell_to_world(self, col, row):
         """World coordinates of the centre of cell (col, row)."""

@@ -19,7 +19,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from omni_nav.core import costmap as cm
-from omni_nav.core.grid_map import GridMap
+from omni_nav.core.grid_map import GridMap, cell_index
 from omni_nav.core.raytrace import bresenham_rays
 
 
@@ -69,7 +69,7 @@ class LocalCostmap:
         self.static_map = None
         self._static = (None, None)         # (window origin, static lethal mask in the window)
 
-    def set_static(self, grid, occupied_threshold=65):
+    def set_static(self, grid, occupied_threshold=cm.MAP_OCCUPIED):
         """Use ``grid`` (GridMap, OccupancyGrid values) as the static layer; None removes it."""
         self.static_map = None if grid is None else (grid, occupied_threshold)
         self._static = (None, None)
@@ -93,8 +93,8 @@ class LocalCostmap:
     def _roll_to(self, x, y):
         """Re-centre the window on (x, y), keeping what overlaps."""
         p = self.params
-        ox = math.floor((x - p.width_m / 2.0) / p.resolution) * p.resolution
-        oy = math.floor((y - p.height_m / 2.0) / p.resolution) * p.resolution
+        ox = float(cell_index(x - p.width_m / 2.0, 0.0, p.resolution)) * p.resolution
+        oy = float(cell_index(y - p.height_m / 2.0, 0.0, p.resolution)) * p.resolution
         if self.origin is not None:
             shift_c = int(round((ox - self.origin[0]) / p.resolution))
             shift_r = int(round((oy - self.origin[1]) / p.resolution))
@@ -116,12 +116,10 @@ class LocalCostmap:
         lx, ly, lyaw = laser_pose
         world_angles = lyaw + angles
         res = p.resolution
-        c0 = int(math.floor((lx - self.origin[0]) / res))
-        r0 = int(math.floor((ly - self.origin[1]) / res))
+        c0, r0 = int(cell_index(lx, self.origin[0], res)), int(cell_index(ly, self.origin[1], res))
         ends_x = lx + clear_len * np.cos(world_angles)
         ends_y = ly + clear_len * np.sin(world_angles)
-        c1 = np.floor((ends_x - self.origin[0]) / res).astype(np.int64)
-        r1 = np.floor((ends_y - self.origin[1]) / res).astype(np.int64)
+        c1, r1 = cell_index(ends_x, self.origin[0], res), cell_index(ends_y, self.origin[1], res)
         rays = clear_len > 0
         if rays.any():
             cols, rows, valid = bresenham_rays(c0, r0, c1[rays], r1[rays])

@@ -1,7 +1,7 @@
 """Global planner on an inflated grid: the embedded stand-in for move_base's make_plan.
 
 Costs follow costmap_2d and GlobalPlanner (ROS 1 navigation, noetic): the
-static map is inflated (``costmap.inflate_map``); a cell costs
+static map is inflated (``costmap.inflate``); a cell costs
 neutral_cost + cost_factor * c to enter (normalised so free space costs 1
 per cell), cells at or above lethal_cost (253: inscribed) are impassable,
 unknown cells cost like c = 252 when ``allow_unknown``, else they are
@@ -32,7 +32,8 @@ ORIENTATION_MODES = ('none', 'forward', 'goal')
 
 
 class PlanningError(RuntimeError):
-    """No plan; ``reason`` is start_blocked, goal_blocked, disconnected or outside_map."""
+    """No plan; ``reason`` is no_map, not_finite, outside_map, start_blocked, goal_blocked or
+    disconnected."""
 
     def __init__(self, reason, message):
         super().__init__(message)
@@ -155,27 +156,24 @@ class GlobalPlanner:
 
         Its lethal cells (100) become observed obstacles; its other known
         cells clear earlier observations, so obstacles that moved away go.
+        The costs are brought up to date at the next :meth:`plan`.
         """
         rows, cols = np.mgrid[0:local.height, 0:local.width]
         xs, ys = local.cell_to_world(cols.ravel(), rows.ravel())
         values = local.data.ravel()
         col, row = self.grid.world_to_cell(xs, ys)
         ok = self.grid.in_bounds(col, row) & (values >= 0)
-        before = self.observed.copy()
-        self.observed[row[ok], col[ok]] = False
-        lethal = ok & (values >= 100)
+        row, col = row[ok], col[ok]
+        lethal = values[ok] >= cm.OCCUPANCY_LETHAL
+        before = self.observed[row, col]
+        self.observed[row, col] = False
         self.observed[row[lethal], col[lethal]] = True
-        if not np.array_equal(before, self.observed):
-            self._update_costs()
-
-    def clear_observed(self):
-        self.observed[:] = False
-        self._update_costs()
+        self._stale |= not np.array_equal(before, self.observed[row, col])
 
     def _update_costs(self):
         p = self.params
         values = self.grid.data
-        lethal = (values >= 65) | self.observed
+        lethal = (values >= cm.MAP_OCCUPIED) | self.observed
         inscribed, inflation = p.inscribed_radius_m, p.inflation_radius_m
         if p.footprint:
             # Inflate the configuration space instead: costs fall off with the distance
@@ -191,6 +189,7 @@ class GlobalPlanner:
         mult[(self.costs >= p.lethal_cost) & ~unknown] = -1.0
         self.multiplier = mult
         self._labels = None
+        self._stale = False
 
     def _components(self):
         if self._labels is None:
@@ -223,13 +222,15 @@ class GlobalPlanner:
     def plan(self, start, goal, tolerance_m=0.0):
         """Plan from ``start`` (x, y[, yaw]) to ``goal`` (x, y, yaw); raise PlanningError."""
         if self.grid is None:
-            raise PlanningError('outside_map', 'no map received yet')
+            raise PlanningError('no_map', 'no map received yet')
         if not all(math.isfinite(v) for v in tuple(start[:2]) + tuple(goal[:3])):
-            raise PlanningError('outside_map', 'start or goal is not finite')
+            raise PlanningError('not_finite', 'start or goal is not finite')
         res = self.grid.resolution
         heading = round(float(start[2]), 1) if len(start) > 2 and math.isfinite(start[2]) else 0.0
         if self.params.footprint and heading != self.heading:
             self.heading = heading
+            self._stale = True
+        if self._stale:
             self._update_costs()
         s_cell = self._cell(start[0], start[1], 'start')
         g_cell = self._cell(goal[0], goal[1], 'goal')

@@ -41,8 +41,9 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from omni_nav.core.footprint import ConfigurationSpace, footprint_clearance
+from omni_nav.core.footprint import ConfigurationSpace, cspace_clearance
 from omni_nav.core.geometry import Pose2D, wrap_angle
+from omni_nav.core.grid_map import cell_index
 from omni_nav.core.raytrace import bresenham_line, bresenham_rays
 
 CLEAR = 'clear'      # the subgoal direction itself is admissible
@@ -125,10 +126,8 @@ def line_costs(values, origin, resolution, start_xy, ends_x, ends_y, unknown_cos
     ``skip``: the first cells of every line (from the start cell on) are not costed.
     """
     h, w = values.shape
-    c0 = int(math.floor((start_xy[0] - origin[0]) / resolution))
-    r0 = int(math.floor((start_xy[1] - origin[1]) / resolution))
-    c1 = np.floor((ends_x - origin[0]) / resolution).astype(np.int64)
-    r1 = np.floor((ends_y - origin[1]) / resolution).astype(np.int64)
+    c0, r0 = int(cell_index(start_xy[0], origin[0], resolution)), int(cell_index(start_xy[1], origin[1], resolution))
+    c1, r1 = cell_index(ends_x, origin[0], resolution), cell_index(ends_y, origin[1], resolution)
     cols, rows, valid = bresenham_rays(c0, r0, c1, r1)
     inside = (cols >= 0) & (cols < w) & (rows >= 0) & (rows < h)
     cells = np.full(cols.shape, unknown_cost, dtype=np.float64)
@@ -142,12 +141,10 @@ def line_costs(values, origin, resolution, start_xy, ends_x, ends_y, unknown_cos
 def line_costs_loop(values, origin, resolution, start_xy, ends_x, ends_y, unknown_cost, how='max'):
     """Plain per-ray Python reference of :func:`line_costs` (for tests and the benchmark)."""
     h, w = values.shape
-    c0 = int(math.floor((start_xy[0] - origin[0]) / resolution))
-    r0 = int(math.floor((start_xy[1] - origin[1]) / resolution))
+    c0, r0 = int(cell_index(start_xy[0], origin[0], resolution)), int(cell_index(start_xy[1], origin[1], resolution))
     out = []
     for x, y in zip(ends_x, ends_y):
-        c1 = int(math.floor((x - origin[0]) / resolution))
-        r1 = int(math.floor((y - origin[1]) / resolution))
+        c1, r1 = int(cell_index(x, origin[0], resolution)), int(cell_index(y, origin[1], resolution))
         costs = []
         for c, r in bresenham_line(c0, r0, c1, r1):
             v = values[r, c] if 0 <= c < w and 0 <= r < h else -1
@@ -253,45 +250,47 @@ class VfhFilter:
             costs = line_costs(values, costmap.origin, costmap.resolution, (pose.x, pose.y),
                                pose.x + radius * np.cos(angles), pose.y + radius * np.sin(angles),
                                p.unknown_cost, p.line_cost, skip)
-            admissible = self._admissible(costs, angles, skip > 0)
-            if admissible.any():
-                k = self._choose(admissible, angles, order)
-                status = CLEAR if (k == 0 and first and radius >= pose.distance_to(subgoal) - 1e-9) \
-                    else DETOUR
-                if status == CLEAR:
-                    setpoint = subgoal
-                else:
-                    setpoint = Pose2D(pose.x + radius * math.cos(angles[k]),
-                                      pose.y + radius * math.sin(angles[k]), subgoal.theta)
-                self.previous_direction = float(angles[k])
-                return VfhResult(setpoint, status, radius, float(angles[k]), angles, costs, speed_limit,
-                                 clearance)
+            admissible, memory = self._admissible(costs, angles, skip > 0)
+            last = radius <= p.min_radius_m + 1e-9
+            if admissible.any() or last:
+                break
             first = False
-            if radius <= p.min_radius_m + 1e-9:
-                self.previous_direction = None
-                return VfhResult(Pose2D(*pose), STUCK, radius, math.nan, angles, costs, speed_limit,
-                                 clearance)
             radius = max(p.min_radius_m, radius - p.radius_step_m)
+        if memory is not None:
+            # Only the radius that decided updates the hysteresis memory (radii are not mixed).
+            self.blocked_memory[memory[0]] = memory[1]
+        if not admissible.any():
+            self.previous_direction = None
+            return VfhResult(Pose2D(*pose), STUCK, radius, math.nan, angles, costs, speed_limit, clearance)
+        k = self._choose(admissible, angles, order)
+        status = CLEAR if (k == 0 and first and radius >= pose.distance_to(subgoal) - 1e-9) else DETOUR
+        if status == CLEAR:
+            setpoint = subgoal
+        else:
+            setpoint = Pose2D(pose.x + radius * math.cos(angles[k]),
+                              pose.y + radius * math.sin(angles[k]), subgoal.theta)
+        self.previous_direction = float(angles[k])
+        return VfhResult(setpoint, status, radius, float(angles[k]), angles, costs, speed_limit, clearance)
 
     def _speed_limit(self, values, costmap, pose):
         """(clearance, speed limit) at ``pose``; inf, inf without ``slowdown_time_s``."""
         p = self.params
         if p.slowdown_time_s <= 0:
             return math.inf, math.inf
-        clearance = footprint_clearance(values, costmap, (pose.x, pose.y), p.footprint_padding_m)
+        clearance = cspace_clearance(values, costmap, (pose.x, pose.y), p.footprint_padding_m)
         return clearance, max(p.min_speed_m_s, (clearance - p.slowdown_margin_m) / p.slowdown_time_s)
 
     def _admissible(self, costs, angles, escaping=False):
+        """(admissible directions, (memory bins, blocked) to store, or None without hysteresis)."""
         p = self.params
         if not p.hysteresis or escaping:
-            return costs < p.cost_threshold
+            return costs < p.cost_threshold, None
         # Memory in world-angle bins, so it survives the circle turning with the subgoal.
         bins = np.floor((angles + math.pi) / (2 * math.pi) * p.n_directions).astype(int) % p.n_directions
         was_blocked = self.blocked_memory[bins]
         blocked = np.where(costs >= p.cost_threshold, True,
                            np.where(costs < p.cost_threshold_low, False, was_blocked))
-        self.blocked_memory[bins] = blocked
-        return ~blocked
+        return ~blocked, (bins, blocked)
 
     def _choose(self, admissible, angles, order):
         p = self.params

@@ -1,12 +1,13 @@
-"""Headless scenario runner: the nodes' core objects against the simulation.
+"""Headless scenario runner: the navigation stack against the simulation, no ROS.
 
 Runs in simulated time with the ROS stack's rates (controller 100 Hz, mocap
 120 Hz, lidar 7 Hz, spatial horizon and VFH 10 Hz) as a discrete-event
 loop: the plant is integrated exactly from one event to the next.  The
-pipeline is the one of the ROS graph: global planner -> spatial horizon ->
-VFH (on the local costmap) -> PID position controller -> plant.  Without a
-``nav`` configuration the waypoints go straight to the controller (the
-chapter 5 experiments).
+stack is :class:`omni_nav.core.navigation.NavigationStack`, the same
+objects and policies the ROS nodes run (global planner -> spatial horizon ->
+VFH on the local costmap -> PID position controller); this module only
+adds the simulation and the clock.  Without ``nav`` the waypoints go
+straight to the controller (the chapter 5 experiments).
 """
 import heapq
 import math
@@ -14,53 +15,16 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from omni_nav.core.geometry import Pose2D
-from omni_nav.core.local_costmap import LocalCostmap, LocalCostmapParams
-from omni_nav.core.planner import GlobalPlanner, PlannerParams, PlanningError
-from omni_nav.core.position_controller import REACHED, ControllerParams, PositionController
-from omni_nav.core.spatial_horizon import HorizonParams, SpatialHorizon
-from omni_nav.core.vfh import CLEAR, STUCK, LineOfSight, VfhFilter, VfhParams
-from omni_nav.core.vfh import preset as vfh_preset
+from omni_nav.core.local_costmap import LocalCostmap
+from omni_nav.core.navigation import NavigationStack, NavParams
+from omni_nav.core.position_controller import ControllerParams, PositionController
 from omni_nav.sim.faults import DelayLine, Faults
 from omni_nav.sim.simulation import Simulation
 
 CONTROL_RATE_HZ = 100.0
 MOCAP_RATE_HZ = 120.0
 NAV_RATE_HZ = 10.0
-POSE_TIMEOUT_S = 0.05
-
-
-@dataclass
-class NavConfig:
-    """The navigation layer of chapter 6: planner, horizon, costmap, VFH."""
-
-    planner: PlannerParams = field(default_factory=PlannerParams)
-    horizon: HorizonParams = field(default_factory=HorizonParams)
-    costmap: LocalCostmapParams = field(default_factory=LocalCostmapParams)
-    vfh: VfhParams = field(default_factory=VfhParams)
-    replan_on_obstacles: bool = False    # observed obstacles go into the global plan
-    line_of_sight: bool = False          # pull hidden subgoals back along the path
-    goal_tolerance_m: float = 0.5        # make_plan tolerance
-
-
-def nav_config(robot, variant='improved', **horizon):
-    """The navigation layer for ``robot``: the ``thesis`` VFH or the ``improved`` stack.
-
-    ``improved`` plans with a 5 cm padding on the inscribed radius and on the
-    footprint (its configuration space at the start heading), uses the
-    footprint-aware VFH with hysteresis, direction preference and escape,
-    pulls hidden subgoals back along the path, and replans with the
-    obstacles the lidar has seen.
-    """
-    improved = variant == 'improved'
-    r_plan = robot.inscribed_radius_m + (0.05 if improved else 0.0)
-    return NavConfig(
-        planner=PlannerParams(inscribed_radius_m=r_plan, inflation_radius_m=max(0.55, r_plan + 0.1),
-                              footprint=tuple(robot.footprint) if improved else ()),
-        horizon=HorizonParams(**horizon),
-        costmap=LocalCostmapParams(inscribed_radius_m=robot.inscribed_radius_m,
-                                   inflation_radius_m=max(0.55, robot.inscribed_radius_m + 0.1)),
-        vfh=vfh_preset(variant, robot), replan_on_obstacles=improved, line_of_sight=improved)
+CONTROL_POSE_TIMEOUT_S = 0.05      # pid_controller's ~pose_timeout (thesis: stop after 50 ms)
 
 
 @dataclass
@@ -72,7 +36,7 @@ class Scenario:
     waypoints: list
     world: object = None
     params: ControllerParams = None
-    nav: NavConfig = None
+    nav: NavParams = None               # the navigation stack (core.navigation.nav_params)
     timeout_s: float = 60.0
     settle_after_s: float = 1.0        # keep recording after the goal
     success_radius_m: float = None     # None: success = the controller reached the goal
@@ -129,108 +93,73 @@ def distances_to_polyline(points, polyline):
     return np.sqrt(((p - closest) ** 2).sum(axis=2)).min(axis=1)
 
 
-class _Stack:
-    """The ROS graph's objects wired as the nodes wire them."""
+class _Host:
+    """What the ROS graph adds around the stack: pose and costmap freshness, the first plan."""
 
     def __init__(self, scenario):
         self.s = scenario
-        self.controller = PositionController(scenario.controller_params())
-        self.nav = scenario.nav
-        self.goal = Pose2D(*scenario.waypoints[-1])
+        self.goal = tuple(scenario.waypoints[-1])
         self.pose = None
         self.pose_time = -math.inf
-        self.replans = 0
-        self.stuck_events = 0
-        self.plan = None
-        self.failure = ''
+        self.nav = scenario.nav
         if self.nav is None:
+            self.controller = PositionController(scenario.controller_params())
             self.controller.set_waypoints(scenario.waypoints)
+            self.stack = None
             return
-        self.planner = GlobalPlanner(self.nav.planner)
-        self.planner.set_map(scenario.world.static_map)
-        self.horizon = SpatialHorizon(self.nav.horizon)
+        self.stack = NavigationStack(self.nav, scenario.controller_params(), scenario.world.static_map)
+        self.controller = self.stack.controller
         self.costmap = LocalCostmap(self.nav.costmap)
         self.costmap.set_static(scenario.world.static_map)
-        self.vfh = VfhFilter(self.nav.vfh)
-        self.have_costmap = False
-        self.failures = 0
+        self.goal_sent = False
 
-    def make_plan(self, start, now, reason='new_goal'):
-        try:
-            plan = self.planner.plan(start, self.goal, self.nav.goal_tolerance_m)
-        except PlanningError as err:
-            self.failures += 1
-            self.failure = '%s: %s' % (err.reason, err)
-            return False
-        self.failures = 0
-        if reason == 'new_goal' or self.horizon.accept_replan(reason, plan.length_m, start):
-            self.horizon.set_path(plan.poses, plan.goal, now)
-            if self.plan is None:
-                self.plan = plan.poses
-            self.replans += reason != 'new_goal'
-        else:
-            self.horizon.path_time = now
-        return True
+    @property
+    def aborted(self):
+        return self.stack is not None and self.stack.aborted
 
     def on_pose(self, pose, now):
         self.pose, self.pose_time = pose, now
 
-    def on_scan(self, ranges, laser_pose, now, spec):
-        if self.nav is None or ranges is None or self.pose is None:
+    def on_scan(self, ranges, laser_pose, stamp, spec, now):
+        if self.stack is None or ranges is None or self.pose is None:
             return
-        self.costmap.update(ranges, spec.angles(), laser_pose, self.pose[:2], now, spec.range_min)
-        self.have_costmap = True
+        self.costmap.update(ranges, spec.angles(), laser_pose, self.pose[:2], stamp, spec.range_min)
+        self.stack.on_costmap(self.costmap.grid(), stamp)
 
     def on_nav_tick(self, now):
-        if self.nav is None or self.pose is None or now - self.pose_time > POSE_TIMEOUT_S:
+        if self.stack is None or self.pose is None or now - self.pose_time > self.nav.pose_timeout_s:
             return
-        if self.horizon.points is None:
-            if not self.make_plan(self.pose, now):
-                return
-        grid = self.costmap.grid() if self.have_costmap else None
-        los = LineOfSight(grid, self.nav.vfh, self.pose.theta, self.vfh.cspace) \
-            if self.nav.line_of_sight and grid is not None else None
-        subgoal = self.horizon.update(self.pose, now, los)
-        result = None
-        if self.nav.vfh.enabled and self.have_costmap:
-            result = self.vfh.filter(grid, self.pose, subgoal)
-            self.controller.set_speed_limit(result.speed_limit_m_s)
-            self.stuck_events += result.status == STUCK
-            setpoint = result.setpoint
-        else:
-            setpoint = subgoal
-        blocked = self.nav.replan_on_obstacles and (self.horizon.path_blocked or
-                                                    (result is not None and result.status != CLEAR))
-        reason = self.horizon.replan_reason(self.pose, now, blocked)
-        if reason is not None:
-            if self.nav.replan_on_obstacles and grid is not None:
-                self.planner.merge_local(grid)
-            self.make_plan(self.pose, now, reason)
-            if self.failures >= self.nav.horizon.max_replan_failures:
-                self.controller.stop()
-                return
-        if self.controller.active_waypoint is None or \
-                math.dist(self.controller.active_waypoint[:2], setpoint[:2]) > 1e-6 or \
-                abs(self.controller.active_waypoint[2] - setpoint[2]) > 1e-9:
-            self.controller.set_goal(setpoint)
+        if not self.goal_sent:
+            self.goal_sent = True
+            self.stack.set_goal(self.goal, self.pose, now)
+            return
+        self.stack.nav_tick(self.pose, now)
 
     def on_control_tick(self, now, dt):
-        if self.pose is None or now - self.pose_time > POSE_TIMEOUT_S:
+        if self.pose is None or now - self.pose_time > CONTROL_POSE_TIMEOUT_S:
             return np.zeros(3), None
         out = self.controller.update(self.pose, dt)
         return out.cmd_body, out
 
     def at_goal(self, out):
-        if out is None or out.status != REACHED:
+        if out is None:
             return False
-        return self.nav is None or self.horizon.subgoal == self.goal
+        if self.stack is None:
+            return out.status == 'reached'
+        return self.stack.reached(self.pose)
+
+    def result_fields(self):
+        if self.stack is None:
+            return dict(plan=None, replans=0, stuck_events=0, failure='')
+        return dict(plan=self.stack.first_plan, replans=self.stack.replans,
+                    stuck_events=self.stack.stuck_events, failure=self.stack.failure)
 
 
 def run_scenario(scenario):
     """Run ``scenario`` until the goal (plus settling), a failure or the time-out."""
     sim = Simulation(scenario.robot, scenario.start, scenario.world, faults=scenario.faults,
                      seed=scenario.seed)
-    stack = _Stack(scenario)
+    host = _Host(scenario)
     delay = DelayLine(scenario.faults.latency_s)
     spec = sim.lidar.spec if sim.lidar is not None else None
     periods = {'mocap': 1.0 / MOCAP_RATE_HZ, 'control': 1.0 / CONTROL_RATE_HZ, 'nav': 1.0 / NAV_RATE_HZ}
@@ -263,7 +192,7 @@ def run_scenario(scenario):
             poses.append(sim.pose)
             cmds.append(cmd.copy())
             if scenario.success_radius_m is not None and reached_at is None and \
-                    math.dist(sim.pose[:2], stack.goal[:2]) <= scenario.success_radius_m:
+                    math.dist(sim.pose[:2], host.goal[:2]) <= scenario.success_radius_m:
                 reached_at = t
                 end = min(end, t + scenario.settle_after_s)
         elif name == 'scan':
@@ -272,23 +201,22 @@ def run_scenario(scenario):
                 delay.push(t, ('scan', (ranges, sim.laser_pose())))
         for captured, (kind, item) in delay.pop_ready(t):
             if kind == 'pose':
-                stack.on_pose(item, t)
+                host.on_pose(item, t)
             else:
-                stack.on_scan(item[0], item[1], captured, spec)
+                host.on_scan(item[0], item[1], captured, spec, t)
         if name == 'nav':
-            stack.on_nav_tick(t)
-            if stack.nav is not None and stack.failures >= stack.nav.horizon.max_replan_failures:
+            host.on_nav_tick(t)
+            if host.aborted:
                 end = t
         elif name == 'control':
-            cmd, out = stack.on_control_tick(t, periods['control'])
-            if out is not None and out.waypoint_index != last_index and stack.nav is None:
+            cmd, out = host.on_control_tick(t, periods['control'])
+            if out is not None and out.waypoint_index != last_index and host.nav is None:
                 wp_times.append(t)
                 last_index = out.waypoint_index
-            if scenario.success_radius_m is None and reached_at is None and stack.at_goal(out):
+            if scenario.success_radius_m is None and reached_at is None and host.at_goal(out):
                 reached_at = t
                 wp_times.append(t)
                 end = min(end, t + scenario.settle_after_s)
     return RunResult(np.array(ts), np.array(poses), np.array(cmds), reached_at is not None,
                      reached_at if reached_at is not None else math.nan, sim.collisions,
-                     sim.min_clearance, wp_times, stack.plan, stack.replans, stack.stuck_events,
-                     stack.failure)
+                     sim.min_clearance, wp_times, **host.result_fields())

@@ -11,7 +11,7 @@ from omni_nav.core.geometry import Pose2D
 from omni_nav.sim.faults import Faults
 from omni_nav.sim.lidar import Lidar, LidarSpec
 from omni_nav.sim.plant import BlackBoxPlant
-from omni_nav.sim.world import footprint_clearance, footprint_collides
+from omni_nav.sim.world import world_clearance, footprint_collides
 
 
 class Simulation:
@@ -51,7 +51,7 @@ class Simulation:
         self.in_collision = hit
         self.collisions += int(new)
         self.min_clearance = min(self.min_clearance,
-                                 0.0 if hit else footprint_clearance(self.world, self.robot.footprint,
+                                 0.0 if hit else world_clearance(self.world, self.robot.footprint,
                                                                      self.pose))
         return new
 

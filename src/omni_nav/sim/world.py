@@ -13,6 +13,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import ndimage
 
+from omni_nav.core import costmap as cm
 from omni_nav.core.grid_map import GridMap, MapLoadError, load_map_yaml, read_yaml
 
 
@@ -86,7 +87,7 @@ class World:
         res = sim_resolution or static_map.resolution
         factor = max(1, int(round(static_map.resolution / res)))
         res = static_map.resolution / factor
-        occupied = np.kron(static_map.data >= 65, np.ones((factor, factor), dtype=bool))
+        occupied = np.kron(static_map.data >= cm.MAP_OCCUPIED, np.ones((factor, factor), dtype=bool))
         truth = GridMap(np.zeros(occupied.shape, dtype=np.int8), res, static_map.origin)
         cols, rows = np.meshgrid(np.arange(truth.width), np.arange(truth.height))
         xs, ys = truth.cell_to_world(cols, rows)
@@ -145,7 +146,7 @@ def footprint_collides(world, footprint, pose):
     return bool(world.occupied_at(xs, ys).any())
 
 
-def footprint_clearance(world, footprint, pose):
+def world_clearance(world, footprint, pose):
     """Smallest distance [m] from the footprint boundary to an obstacle (0 if touching)."""
     pts = _boundary(np.asarray(footprint, dtype=float), world.truth.resolution / 2.0)
     c, s = math.cos(pose[2]), math.sin(pose[2])

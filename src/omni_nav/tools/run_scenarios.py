@@ -14,7 +14,8 @@ import time
 from omni_nav.core.grid_map import read_yaml
 from omni_nav.core.position_controller import ControllerParams
 from omni_nav.core.robot import RobotConfigError, load_robot
-from omni_nav.sim.runner import Scenario, nav_config, run_scenario
+from omni_nav.core.navigation import nav_params
+from omni_nav.sim.runner import Scenario, run_scenario
 from omni_nav.sim.world import WorldError, load_world
 
 MAPS = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', '..', 'maps'))
@@ -44,7 +45,7 @@ def build(entry, defaults):
     start = tuple(spec.get('start') or world.start or (0.0, 0.0, 0.0))
     goal = tuple(spec.get('goal') or world.goal)
     return Scenario(robot, start, [goal], world=world if stack != 'none' or world else None,
-                    nav=None if stack == 'none' else nav_config(robot, stack),
+                    nav=None if stack == 'none' else nav_params(robot, stack),
                     params=ControllerParams(kp=(kp,) * 3, ki=(ki,) * 3),
                     timeout_s=float(spec.get('timeout', 60.0)), seed=int(spec.get('seed', 0)))
 

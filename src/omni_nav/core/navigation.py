@@ -1,0 +1,320 @@
+"""The navigation stack of thesis chapter 6 as one composition: one parameter set, three stages.
+
+    plan (make_plan) -> Subgoals (spatial horizon, section 6.2) -> Obstacles (VFH, 6.3.1)
+                     -> PositionController (chapter 5)
+
+Every host runs these same objects: the ROS nodes (global_planner holds a
+:class:`Planning`, spatial_horizon a :class:`Subgoals`, vfh an
+:class:`Obstacles`), the headless runner (:class:`NavigationStack`, all of
+them in one process) and the move_base plugins.  The policies that decide
+how the stack behaves live here and nowhere else: when the planner sees the
+lidar's obstacles, when a replan is due and how often a failed one is
+retried, what the VFH does with a stale costmap, and when a goal counts as
+reached.
+
+:func:`nav_params` builds the parameter set from the robot description and a
+named preset (:data:`PRESETS`): ``thesis`` (chapter 6 as written),
+``improved`` (every measured improvement on) or ``off`` (the thesis stack
+with the VFH switched off).  The footprint padding is one number
+(``padding_m``) handed to the planner, the VFH and the line-of-sight check.
+"""
+import math
+from dataclasses import dataclass, replace
+
+from omni_nav.core.local_costmap import LocalCostmapParams
+from omni_nav.core.planner import GlobalPlanner, PlannerParams, PlanningError, path_length
+from omni_nav.core.position_controller import REACHED, PositionController
+from omni_nav.core.spatial_horizon import HorizonParams, SpatialHorizon
+from omni_nav.core.vfh import CLEAR, DETOUR, STUCK, LineOfSight, VfhFilter, VfhParams
+from omni_nav.core.vfh import preset as vfh_preset
+
+# preset -> (VFH variant, VFH on, padding [m], footprint-aware planning, planner sees the
+#            lidar's obstacles, line-of-sight subgoals, replan when the way is blocked)
+PRESETS = {
+    'thesis': ('thesis', True, 0.0, False, False, False, False),
+    'improved': ('improved', True, 0.05, True, True, True, True),
+    'off': ('thesis', False, 0.0, False, False, False, False),
+}
+HOLD = 'hold'            # Obstacles: no usable costmap, the set-point is the robot's pose
+DISABLED = 'disabled'    # Obstacles: VFH off, the subgoal passes through
+
+
+@dataclass(frozen=True)
+class NavParams:
+    """Everything the navigation stack is built from (one robot, one preset)."""
+
+    preset: str
+    planner: PlannerParams
+    horizon: HorizonParams
+    costmap: LocalCostmapParams
+    vfh: VfhParams = None
+    observed_obstacles: bool = False   # the planner folds the local costmap's lethal cells in
+    line_of_sight: bool = False        # pull subgoals hidden behind obstacles back along the path
+    replan_on_blocked: bool = False    # replan when the path ahead or the VFH is blocked
+    goal_tolerance_m: float = 0.5      # make_plan tolerance
+    pose_timeout_s: float = 0.2        # the planning stages ignore older poses
+    max_costmap_age_s: float = 1.0     # the VFH holds position on an older costmap
+
+    def with_values(self, **changes):
+        return replace(self, **changes)
+
+
+def nav_params(robot, preset='improved', padding_m=None, **horizon):
+    """The stack of ``preset`` for ``robot`` (a :class:`omni_nav.core.robot.Robot`).
+
+    ``padding_m`` overrides the preset's footprint padding; ``horizon`` any
+    :class:`HorizonParams` field.  Planning radius: the inscribed radius plus
+    the padding; inflation out to max(0.55 m, that + 0.1 m), as in the
+    local costmap.
+    """
+    if preset not in PRESETS:
+        raise ValueError('navigation preset must be one of %s, got %r' % (', '.join(PRESETS), preset))
+    variant, enabled, padding, footprint_aware, observed, los, replan_blocked = PRESETS[preset]
+    padding = padding if padding_m is None else float(padding_m)
+    if not (math.isfinite(padding) and padding >= 0):
+        raise ValueError('footprint padding must be >= 0, got %r' % (padding_m,))
+    footprint = tuple(robot.footprint)
+    r_plan = robot.inscribed_radius_m + padding
+    planner = PlannerParams(inscribed_radius_m=r_plan, inflation_radius_m=max(0.55, r_plan + 0.1),
+                            footprint=footprint if footprint_aware else (),
+                            footprint_padding_m=padding).validate()
+    vfh = vfh_preset(variant, robot)
+    vfh = vfh.with_values(enabled=enabled, footprint_padding_m=padding if vfh.footprint else
+                          vfh.footprint_padding_m)
+    costmap = LocalCostmapParams(inscribed_radius_m=robot.inscribed_radius_m,
+                                 inflation_radius_m=max(0.55, robot.inscribed_radius_m + 0.1)).validate()
+    return NavParams(preset, planner, HorizonParams(**horizon).validate(), costmap, vfh,
+                     observed_obstacles=observed, line_of_sight=los, replan_on_blocked=replan_blocked)
+
+
+class Planning:
+    """make_plan: the global planner on the static map plus the obstacles the lidar has seen.
+
+    With ``observed_obstacles`` every local costmap handed to :meth:`observe`
+    is folded into the planner's observed layer (cheap); the inflation is
+    redone once per :meth:`plan`, and only when the layer changed.
+    """
+
+    def __init__(self, params, static_map=None):
+        self.params = params
+        self.planner = GlobalPlanner(params.planner)
+        if static_map is not None:
+            self.set_map(static_map)
+
+    def set_map(self, static_map):
+        self.planner.set_map(static_map)
+
+    @property
+    def has_map(self):
+        return self.planner.grid is not None
+
+    def observe(self, local_grid):
+        """A local costmap (GridMap, OccupancyGrid values, in the map frame)."""
+        if self.params.observed_obstacles and self.has_map:
+            self.planner.merge_local(local_grid)
+
+    def plan(self, start, goal, tolerance_m=None):
+        """A :class:`omni_nav.core.planner.Plan`; raises PlanningError with the reason."""
+        tolerance = self.params.goal_tolerance_m if tolerance_m is None else tolerance_m
+        return self.planner.plan(start, goal, tolerance)
+
+
+@dataclass(frozen=True)
+class SubgoalStep:
+    """One horizon cycle: the subgoal to publish and the replan due now (or None)."""
+
+    subgoal: tuple
+    replan: str
+
+
+class Subgoals:
+    """Goal -> subgoals: the spatial horizon, line of sight, the replan policy, the success rule.
+
+    Replan policy: a reason from :meth:`SpatialHorizon.replan_reason` (with
+    ``replan_on_blocked``: also the path ahead crossing the configuration
+    space or the VFH not heading for the subgoal); after a failed make_plan
+    the next attempt waits ``blocked_replan_period_s`` whatever the reason,
+    and ``max_replan_failures`` failures in a row abort the goal.
+    """
+
+    def __init__(self, params):
+        self.params = params
+        self.horizon = SpatialHorizon(params.horizon)
+        self.goal = None
+        self.failures = 0
+        self.retry_at = -math.inf
+        self.cspace = None          # a ConfigurationSpace to share (the VFH's, in one process)
+
+    def set_horizon_params(self, horizon):
+        self.params = self.params.with_values(horizon=horizon.validate())
+        self.horizon.set_params(horizon)
+
+    @property
+    def active(self):
+        return self.goal is not None and self.horizon.points is not None
+
+    def start(self, plan, goal, now):
+        """Follow ``plan`` (a Plan, or a list of poses) to ``goal`` (x, y, yaw)."""
+        self.goal = tuple(goal)
+        self.failures = 0
+        self.retry_at = -math.inf
+        self._adopt(plan, now)
+
+    def _adopt(self, plan, now):
+        poses = plan.poses if hasattr(plan, 'poses') else list(plan)
+        # The path's end is the goal: the planner may have moved a blocked goal within its tolerance.
+        self.horizon.set_path(poses, (poses[-1][0], poses[-1][1], self.goal[2]), now)
+
+    def line_of_sight(self, grid, theta):
+        if not (self.params.line_of_sight and grid is not None):
+            return None
+        return LineOfSight(grid, self.params.vfh, theta, self.cspace)
+
+    def step(self, pose, now, grid=None, vfh_status=None):
+        """The subgoal for the robot at ``pose`` and the replan due now."""
+        subgoal = self.horizon.update(pose, now, self.line_of_sight(grid, pose[2]))
+        blocked = self.params.replan_on_blocked and (self.horizon.path_blocked or
+                                                     vfh_status in (DETOUR, STUCK))
+        reason = self.horizon.replan_reason(pose, now, blocked) if now >= self.retry_at else None
+        return SubgoalStep(subgoal, reason)
+
+    def replanned(self, plan, reason, pose, now):
+        """A replan for ``reason`` succeeded: adopt it unless the horizon keeps the old path."""
+        self.failures = 0
+        self.retry_at = -math.inf
+        if self.horizon.accept_replan(reason, plan.length_m if hasattr(plan, 'length_m') else
+                                      path_length(plan), pose):
+            self._adopt(plan, now)
+            return True
+        self.horizon.path_time = now
+        return False
+
+    def replan_failed(self, now):
+        """A replan failed; True when the goal must be aborted."""
+        self.failures += 1
+        self.retry_at = now + self.params.horizon.blocked_replan_period_s
+        self.horizon.path_time = now
+        return self.failures >= self.params.horizon.max_replan_failures
+
+    def reached(self, pose, controller_status):
+        """Success: the subgoal is the goal, the controller reached it, the pose is within tolerance."""
+        return (self.active and self.horizon.subgoal == self.horizon.goal
+                and controller_status == REACHED and self.horizon.goal_reached(pose))
+
+    def stop(self):
+        self.goal = None
+
+
+@dataclass(frozen=True)
+class ObstacleStep:
+    """One VFH cycle: the set-point for the controller and what the filter saw."""
+
+    setpoint: tuple
+    status: str                 # clear, detour, stuck, hold or disabled
+    speed_limit_m_s: float      # inf: none
+    result: object = None       # the VfhResult, when the filter ran
+
+
+class Obstacles:
+    """Subgoal -> set-point: the VFH filter with its handling of missing or stale costmaps."""
+
+    def __init__(self, params):
+        self.params = params
+        self.filter = VfhFilter(params.vfh)
+
+    @property
+    def cspace(self):
+        return self.filter.cspace
+
+    def step(self, pose, subgoal, grid, grid_age_s):
+        """The set-point for the robot at ``pose`` heading for ``subgoal``."""
+        if not self.filter.params.enabled:
+            return ObstacleStep(tuple(subgoal), DISABLED, math.inf)
+        if grid is None or not grid_age_s <= self.params.max_costmap_age_s:
+            return ObstacleStep(tuple(pose), HOLD, math.inf)
+        result = self.filter.filter(grid, pose, subgoal)
+        return ObstacleStep(tuple(result.setpoint), result.status, result.speed_limit_m_s, result)
+
+
+class NavigationStack:
+    """The whole chain in one process (headless runner, move_base plugin).
+
+    Time comes from the caller: :meth:`on_costmap` with each local costmap,
+    :meth:`nav_tick` at the horizon's rate, :meth:`control_tick` at 100 Hz.
+    """
+
+    def __init__(self, params, controller_params, static_map):
+        self.params = params
+        self.planning = Planning(params, static_map)
+        self.subgoals = Subgoals(params)
+        self.obstacles = Obstacles(params)
+        self.subgoals.cspace = self.obstacles.cspace     # one dilation per costmap and heading
+        self.controller = PositionController(controller_params)
+        self.grid = self.grid_time = None
+        self.last = None            # the last ObstacleStep
+        self.failure = ''
+        self.aborted = False
+        self.replans = 0
+        self.stuck_events = 0
+        self.first_plan = None
+
+    def on_costmap(self, grid, now):
+        self.grid, self.grid_time = grid, now
+        self.planning.observe(grid)
+
+    def _plan(self, pose):
+        try:
+            return self.planning.plan(pose, self.subgoals.goal)
+        except PlanningError as err:
+            self.failure = '%s: %s' % (err.reason, err)
+            return None
+
+    def set_goal(self, goal, pose, now):
+        """Plan to ``goal`` from ``pose``; False (and ``failure`` says why) when no plan."""
+        self.subgoals.goal = tuple(goal)
+        plan = self._plan(pose)
+        if plan is None:
+            self.abort()
+            return False
+        self.subgoals.start(plan, goal, now)
+        if self.first_plan is None:
+            self.first_plan = plan.poses
+        return True
+
+    def abort(self):
+        self.aborted = True
+        self.subgoals.stop()
+        self.controller.stop()
+
+    def nav_tick(self, pose, now):
+        """One horizon + VFH cycle: the controller gets the new set-point."""
+        if not self.subgoals.active:
+            return None
+        grid_age = now - self.grid_time if self.grid_time is not None else math.inf
+        grid = self.grid if grid_age <= self.params.max_costmap_age_s else None
+        vfh_status = self.last.status if self.last is not None else None
+        step = self.subgoals.step(pose, now, grid, vfh_status)
+        self.last = self.obstacles.step(pose, step.subgoal, self.grid, grid_age)
+        self.stuck_events += self.last.status == STUCK
+        self.controller.set_speed_limit(self.last.speed_limit_m_s)
+        if step.replan is not None:
+            plan = self._plan(pose)
+            if plan is None:
+                if self.subgoals.replan_failed(now):
+                    self.abort()
+                    return None
+            else:
+                self.replans += self.subgoals.replanned(plan, step.replan, pose, now)
+        self.controller.set_goal(self.last.setpoint)
+        return self.last
+
+    def control_tick(self, pose, dt):
+        """One controller update (a ControlOutput)."""
+        return self.controller.update(pose, dt)
+
+    def reached(self, pose):
+        return self.subgoals.reached(pose, self.controller.status)
+
+
+__all__ = ['CLEAR', 'DETOUR', 'STUCK', 'HOLD', 'DISABLED', 'PRESETS', 'NavParams', 'nav_params',
+           'Planning', 'Subgoals', 'Obstacles', 'NavigationStack']
