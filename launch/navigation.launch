@@ -4,7 +4,8 @@
 <launch>
   <arg name="robot" default="omni" doc="omni | mecanum"/>
   <arg name="planner" default="embedded" doc="embedded (global_planner) | move_base (a real move_base must be installed)"/>
-  <arg name="vfh" default="improved" doc="improved | thesis | off"/>
+  <arg name="vfh" default="improved" doc="the stack preset (core.navigation.PRESETS): improved | thesis | off (thesis without VFH)"/>
+  <arg name="footprint_padding" default="" doc="footprint padding of planner, line of sight and VFH [m]; empty = the preset's (improved 0.05, thesis 0)"/>
   <arg name="lookahead" default="1.0" doc="spatial horizon look-ahead L [m]"/>
   <arg name="horizon_mode" default="continuous" doc="continuous | stepwise"/>
   <arg name="pose_topic" default="pose" doc="PoseStamped pose source"/>
@@ -13,13 +14,13 @@
   <group if="$(eval planner == 'embedded')">
     <node pkg="omni_nav" type="global_planner" name="global_planner" output="screen">
       <param name="robot" value="$(arg robot)"/>
-      <param name="use_observed_obstacles" value="$(eval vfh == 'improved')"/>
-      <param name="plan_padding" value="$(eval 0.05 if vfh == 'improved' else 0.0)"/>
-      <param name="footprint_aware" value="$(eval vfh == 'improved')"/>
+      <param name="preset" value="$(arg vfh)"/>
+      <param if="$(eval footprint_padding != '')" name="footprint_padding" value="$(arg footprint_padding)"/>
       <remap from="pose" to="$(arg pose_topic)"/>
     </node>
     <node pkg="omni_nav" type="local_costmap" name="local_costmap" output="screen">
       <param name="robot" value="$(arg robot)"/>
+      <param name="preset" value="$(arg vfh)"/>
       <remap from="scan" to="$(arg scan_topic)"/>
     </node>
   </group>
@@ -44,9 +45,9 @@
   <node pkg="omni_nav" type="spatial_horizon" name="spatial_horizon" output="screen">
     <param name="lookahead_m" value="$(arg lookahead)"/>
     <param name="mode" value="$(arg horizon_mode)"/>
-    <param name="replan_on_blocked" value="$(eval vfh == 'improved')"/>
-    <param name="line_of_sight" value="$(eval vfh == 'improved')"/>
     <param name="robot" value="$(arg robot)"/>
+    <param name="preset" value="$(arg vfh)"/>
+    <param if="$(eval footprint_padding != '')" name="footprint_padding" value="$(arg footprint_padding)"/>
     <param if="$(eval planner == 'move_base')" name="make_plan_service" value="planner/move_base/make_plan"/>
     <remap if="$(eval planner == 'move_base')" from="local_costmap" to="planner/move_base/local_costmap/costmap"/>
     <remap from="pose" to="$(arg pose_topic)"/>
@@ -54,8 +55,8 @@
 
   <node pkg="omni_nav" type="vfh" name="vfh" output="screen">
     <param name="robot" value="$(arg robot)"/>
-    <param name="variant" value="$(eval 'thesis' if vfh == 'thesis' else 'improved')"/>
-    <param name="enabled" value="$(eval vfh != 'off')"/>
+    <param name="preset" value="$(arg vfh)"/>
+    <param if="$(eval footprint_padding != '')" name="footprint_padding" value="$(arg footprint_padding)"/>
     <param if="$(eval planner == 'move_base')" name="costmap_topic" value="planner/move_base/local_costmap/costmap"/>
     <remap from="pose" to="$(arg pose_topic)"/>
   </node>

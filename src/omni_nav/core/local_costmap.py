@@ -13,7 +13,6 @@ cells are lethal in the window too, whatever the scans say: a mapped wall
 closer than the lidar's range_min, or a thin one that grazing beams clear,
 does not vanish from under the VFH.
 """
-import math
 from dataclasses import dataclass, replace
 
 import numpy as np

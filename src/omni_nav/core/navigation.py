@@ -21,6 +21,7 @@ with the VFH switched off).  The footprint padding is one number
 import math
 from dataclasses import dataclass, replace
 
+from omni_nav.core.footprint import ConfigurationSpace
 from omni_nav.core.local_costmap import LocalCostmapParams
 from omni_nav.core.planner import GlobalPlanner, PlannerParams, PlanningError, path_length
 from omni_nav.core.position_controller import REACHED, PositionController
@@ -143,7 +144,9 @@ class Subgoals:
         self.goal = None
         self.failures = 0
         self.retry_at = -math.inf
-        self.cspace = None          # a ConfigurationSpace to share (the VFH's, in one process)
+        # Line of sight on the footprint's configuration space, dilated once per costmap and
+        # heading; in one process the stack hands in the VFH's, so both share one dilation.
+        self.cspace = ConfigurationSpace(params.vfh.footprint)
 
     def set_horizon_params(self, horizon):
         self.params = self.params.with_values(horizon=horizon.validate())

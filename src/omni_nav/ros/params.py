@@ -3,6 +3,9 @@ import math
 
 import rospy
 
+from omni_nav.core.navigation import PRESETS, nav_params
+from omni_nav.core.robot import load_robot
+
 
 class ParamError(ValueError):
     """A ROS parameter is missing or has an unusable value."""
@@ -42,6 +45,22 @@ def get_choice(name, default, choices):
     if value not in choices:
         raise ParamError('~%s must be one of %s, got %r' % (name, ', '.join(choices), value))
     return value
+
+
+def stack_params_from_ros():
+    """(robot, NavParams) of this node's stack: ``~robot``, ``~preset`` and ``~footprint_padding``.
+
+    navigation.launch passes the same three values to every navigation node, so
+    the planner, the horizon's line of sight and the VFH pad the footprint alike.
+    """
+    robot = load_robot(rospy.get_param('~robot', 'omni'))
+    preset = get_choice('preset', 'improved', tuple(PRESETS))
+    padding = get_float('footprint_padding', 0.0, minimum=0.0) if rospy.has_param('~footprint_padding') \
+        else None
+    try:
+        return robot, nav_params(robot, preset, padding)
+    except ValueError as err:
+        raise ParamError(str(err)) from None
 
 
 def run_node(name, factory):

@@ -2,13 +2,13 @@
 
 | parameter | default | meaning |
 |---|---|---|
-| ~robot | omni | robot YAML: the inscribed radius |
+| ~robot, ~preset | omni, improved | the stack (core.navigation.nav_params): the inscribed radius |
 | ~width, ~height, ~resolution | 6.0, 6.0, 0.05 | window [m] |
 | ~inflation_radius, ~cost_scaling_factor | max(0.55, r + 0.1), 10.0 | costmap_2d inflation |
 | ~obstacle_range, ~raytrace_range | 5.0, 6.0 | mark / clear ranges [m] |
 | ~decay_time | 0.0 | forget obstacles unseen for [s], 0 = never |
 | ~track_unknown | false | never-seen cells -1 (true) or free |
-| ~publish_rate | 7.0 | OccupancyGrid rate [Hz] |
+| ~publish_rate | 0.0 | OccupancyGrid rate [Hz]; 0 = one costmap per scan, stamped with the scan |
 | ~static_layer | true | the occupied cells of ``map`` are lethal in the window too (costmap_2d's static layer) |
 | ~frame_id, ~base_frame | map, base_link | fixed frame and robot frame |
 
@@ -25,29 +25,28 @@ import rospy
 from nav_msgs.msg import OccupancyGrid
 from sensor_msgs.msg import LaserScan
 
-from omni_nav.core.local_costmap import LocalCostmap, LocalCostmapParams
-from omni_nav.core.robot import load_robot
+from omni_nav.core.local_costmap import LocalCostmap
 from omni_nav.ros import conversions as conv
 from omni_nav.ros.frames import FrameError, FrameTransformer
-from omni_nav.ros.params import ParamError, get_float, run_node
+from omni_nav.ros.params import ParamError, get_float, run_node, stack_params_from_ros
 
 
 class LocalCostmapNode:
     """Integrates scans, publishes the window."""
 
     def __init__(self):
-        robot = load_robot(rospy.get_param('~robot', 'omni'))
-        r = robot.inscribed_radius_m
+        _, nav = stack_params_from_ros()
+        base = nav.costmap
         try:
-            params = LocalCostmapParams(
-                width_m=get_float('width', 6.0), height_m=get_float('height', 6.0),
-                resolution=get_float('resolution', 0.05), inscribed_radius_m=r,
-                inflation_radius_m=get_float('inflation_radius', max(0.55, r + 0.1)),
-                cost_scaling_factor=get_float('cost_scaling_factor', 10.0),
-                obstacle_range_m=get_float('obstacle_range', 5.0),
-                raytrace_range_m=get_float('raytrace_range', 6.0),
-                decay_time_s=get_float('decay_time', 0.0),
-                track_unknown=bool(rospy.get_param('~track_unknown', False))).validate()
+            params = base.with_values(
+                width_m=get_float('width', base.width_m), height_m=get_float('height', base.height_m),
+                resolution=get_float('resolution', base.resolution),
+                inflation_radius_m=get_float('inflation_radius', base.inflation_radius_m),
+                cost_scaling_factor=get_float('cost_scaling_factor', base.cost_scaling_factor),
+                obstacle_range_m=get_float('obstacle_range', base.obstacle_range_m),
+                raytrace_range_m=get_float('raytrace_range', base.raytrace_range_m),
+                decay_time_s=get_float('decay_time', base.decay_time_s),
+                track_unknown=bool(rospy.get_param('~track_unknown', base.track_unknown)))
         except ValueError as err:
             raise ParamError(str(err)) from None
         self.costmap = LocalCostmap(params)
@@ -59,7 +58,10 @@ class LocalCostmapNode:
         rospy.Subscriber('scan', LaserScan, self.on_scan, queue_size=1)
         if rospy.get_param('~static_layer', True):
             rospy.Subscriber('map', OccupancyGrid, self.on_map, queue_size=1)
-        rospy.Timer(rospy.Duration(1.0 / get_float('publish_rate', 7.0, minimum=0.1)), self.on_timer)
+        rate = get_float('publish_rate', 0.0, minimum=0.0)
+        self.per_scan = rate == 0.0
+        if not self.per_scan:
+            rospy.Timer(rospy.Duration(1.0 / rate), self.on_timer)
 
     def on_scan(self, msg):
         ranges = np.asarray(msg.ranges, dtype=float)
@@ -78,6 +80,8 @@ class LocalCostmapNode:
         with self.lock:
             self.costmap.update(ranges, angles, laser, robot[:2], msg.header.stamp.to_sec(), msg.range_min)
             self.stamp = msg.header.stamp
+        if self.per_scan:
+            self.on_timer(None)
 
     def on_map(self, msg):
         if msg.header.frame_id.lstrip('/') not in ('', self.frames.fixed_frame):

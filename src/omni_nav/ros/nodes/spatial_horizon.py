@@ -3,24 +3,26 @@
 Thesis section 6.2.  Goals come from ``/move_base_simple/goal`` (RViz's
 "2D Nav Goal") and from the ``move_base`` action (move_base_msgs/MoveBaseAction,
 so move_base clients work unchanged).  The node calls ``make_plan``
-(nav_msgs/GetPlan: the embedded global_planner or a real move_base), then
-publishes a subgoal on the path every cycle and replans when the robot
-leaves the path, makes no progress, the VFH filter is blocked, or on a
-period.  The action succeeds when the controller has reached the goal
-within the xy and yaw tolerances, aborts with a text that says why,
-is preempted by a new goal; a cancel holds the robot where it is.
+(nav_msgs/GetPlan: the embedded global_planner or a real move_base) and
+runs the stack's :class:`omni_nav.core.navigation.Subgoals`: a subgoal on
+the path every cycle, replans when the robot leaves the path, makes no
+progress, the way ahead or the VFH is blocked, or on a period (failed
+replans retried no more often than blocked_replan_period_s).  The action
+succeeds when the controller has reached the goal and the pose is within
+the xy and yaw tolerances, aborts with a text that says why, and is
+preempted by a new goal; a cancel holds the robot where it is.
 
 | parameter | default | meaning |
 |---|---|---|
+| ~robot, ~preset, ~footprint_padding | omni, improved, preset's | the stack (core.navigation.nav_params) |
 | ~rate | 10.0 | subgoal rate [Hz] |
 | ~make_plan_service | move_base/make_plan | GetPlan service to call |
 | ~plan_tolerance | 0.5 | GetPlan tolerance [m] |
 | ~goal_timeout | 0.0 | abort after this long [s], 0 = never |
-| ~pose_timeout | 0.5 | the pose is stale after [s] |
-| ~line_of_sight | true | pull a subgoal hidden behind an obstacle back along the path (needs ``local_costmap``) |
-| ~robot | omni | robot YAML: the footprint of the line-of-sight check |
+| ~pose_timeout | 0.2 | the pose is stale after [s] |
+| ~line_of_sight | preset (improved: true) | pull a subgoal hidden behind an obstacle back along the path (needs ``local_costmap``) |
 | ~frame_id | map | fixed frame |
-| lookahead_m ... max_replan_failures | cfg/SpatialHorizon.cfg | dynamic_reconfigure, see README |
+| lookahead_m ... max_replan_failures | core HorizonParams, cfg/SpatialHorizon.cfg | dynamic_reconfigure, see README |
 
 Topics: subscribes ``pose`` / ``odom``, ``local_costmap``, ``/move_base_simple/goal``,
 ``pid_controller/status``, ``vfh/status``, ``global_planner/status``;
@@ -40,15 +42,12 @@ from nav_msgs.srv import GetPlan, GetPlanRequest
 from std_msgs.msg import String
 
 from omni_nav.cfg import SpatialHorizonConfig
-from omni_nav.core.planner import path_length
-from omni_nav.core.robot import load_robot
-from omni_nav.core.spatial_horizon import HorizonParams, SpatialHorizon
-from omni_nav.core.footprint import ConfigurationSpace
-from omni_nav.core.vfh import LineOfSight
-from omni_nav.core.vfh import preset as vfh_preset
+from omni_nav.core.navigation import Subgoals
+from omni_nav.core.spatial_horizon import HorizonParams
 from omni_nav.ros import conversions as conv
 from omni_nav.ros.frames import FrameError, FrameTransformer
-from omni_nav.ros.params import get_float, run_node
+from omni_nav.ros.params import get_float, run_node, stack_params_from_ros
+from omni_nav.ros.waiting import wait_until
 
 CONFIG_KEYS = ('lookahead_m', 'mode', 'subgoal_orientation', 'subgoal_reached_m', 'xy_tolerance_m',
                'yaw_tolerance_rad', 'max_path_deviation_m', 'progress_timeout_s', 'replan_period_s',
@@ -60,25 +59,30 @@ class GoalAborted(Exception):
 
 
 class SpatialHorizonNode:
-    """Action server around a SpatialHorizon."""
+    """Action server around the stack's Subgoals."""
 
     def __init__(self):
+        _, nav = stack_params_from_ros()
         self.rate = get_float('rate', 10.0, minimum=1.0, maximum=100.0)
-        self.plan_tolerance = get_float('plan_tolerance', 0.5, minimum=0.0)
+        self.plan_tolerance = get_float('plan_tolerance', nav.goal_tolerance_m, minimum=0.0)
         self.goal_timeout = get_float('goal_timeout', 0.0, minimum=0.0)
-        self.pose_timeout = get_float('pose_timeout', 0.5, minimum=0.01)
+        self.pose_timeout = get_float('pose_timeout', nav.pose_timeout_s, minimum=0.01)
+        nav = nav.with_values(line_of_sight=bool(rospy.get_param('~line_of_sight', nav.line_of_sight)))
+        # The core's HorizonParams and the preset are the defaults of the reconfigurable values.
+        for key in CONFIG_KEYS:
+            if not rospy.has_param('~' + key):
+                rospy.set_param('~' + key, getattr(nav.horizon, key))
+        if not rospy.has_param('~replan_on_blocked'):
+            rospy.set_param('~replan_on_blocked', nav.replan_on_blocked)
         self.frames = FrameTransformer(rospy.get_param('~frame_id', 'map'))
-        self.horizon = SpatialHorizon()
-        self.replan_on_blocked = True
+        self.subgoals = Subgoals(nav)
         self.lock = threading.Lock()
         self.pose = self.pose_time = None
         self.controller_status = None
         self.vfh_status = None
-        self.planner_status = ''
-        self.los_params = vfh_preset('improved', load_robot(rospy.get_param('~robot', 'omni')))
+        self.planner_status = ('', 0)          # (text, number of messages so far)
         self.costmap = None
-        self.cspace = ConfigurationSpace(self.los_params.footprint)   # rebuilt only on a new costmap or heading
-        if rospy.get_param('~line_of_sight', True):
+        if nav.line_of_sight:
             rospy.Subscriber('local_costmap', OccupancyGrid, self.on_costmap, queue_size=1)
         self.reconfigure = Server(SpatialHorizonConfig, self.on_reconfigure)
         service = rospy.get_param('~make_plan_service', 'move_base/make_plan')
@@ -91,7 +95,8 @@ class SpatialHorizonNode:
         rospy.Subscriber('odom', Odometry, self.on_pose, queue_size=1)
         rospy.Subscriber('pid_controller/status', String, self.on_controller_status, queue_size=5)
         rospy.Subscriber('vfh/status', String, self.on_vfh_status, queue_size=5)
-        rospy.Subscriber('global_planner/status', String, self.on_planner_status, queue_size=5)
+        self.planner_status_sub = rospy.Subscriber('global_planner/status', String, self.on_planner_status,
+                                                   queue_size=5)
         rospy.Subscriber('/move_base_simple/goal', PoseStamped, self.on_simple_goal, queue_size=1)
         self.server = actionlib.SimpleActionServer('move_base', MoveBaseAction, self.execute,
                                                    auto_start=False)
@@ -100,17 +105,19 @@ class SpatialHorizonNode:
 
     # -- inputs -----------------------------------------------------------
     def on_reconfigure(self, config, _level):
+        current = self.subgoals.params
         try:
             params = HorizonParams(**{k: config[k] for k in CONFIG_KEYS}).validate()
         except ValueError as err:
             rospy.logerr('spatial_horizon: refused reconfiguration: %s', err)
             for key in CONFIG_KEYS:
-                config[key] = getattr(self.horizon.params, key)
-            config['replan_on_blocked'] = self.replan_on_blocked
+                config[key] = getattr(current.horizon, key)
+            config['replan_on_blocked'] = current.replan_on_blocked
             return config
         with self.lock:
-            self.horizon.set_params(params)
-            self.replan_on_blocked = bool(config['replan_on_blocked'])
+            self.subgoals.set_horizon_params(params)
+            self.subgoals.params = self.subgoals.params.with_values(
+                replan_on_blocked=bool(config['replan_on_blocked']))
         return config
 
     def on_pose(self, msg):
@@ -122,11 +129,11 @@ class SpatialHorizonNode:
         if msg.header.frame_id.lstrip('/') == self.frames.fixed_frame:
             self.costmap = (conv.grid_from_msg(msg), rospy.get_time())
 
-    def line_of_sight(self):
-        """A LineOfSight on a fresh costmap (1 s), or None."""
-        if self.costmap is None or rospy.get_time() - self.costmap[1] > 1.0:
+    def fresh_costmap(self):
+        """The local costmap if it is fresh (the stack's max_costmap_age), else None."""
+        if self.costmap is None or rospy.get_time() - self.costmap[1] > self.subgoals.params.max_costmap_age_s:
             return None
-        return LineOfSight(self.costmap[0], self.los_params, self.pose.theta, self.cspace)
+        return self.costmap[0]
 
     def on_controller_status(self, msg):
         self.controller_status = msg.data
@@ -135,7 +142,7 @@ class SpatialHorizonNode:
         self.vfh_status = msg.data
 
     def on_planner_status(self, msg):
-        self.planner_status = msg.data
+        self.planner_status = (msg.data, self.planner_status[1] + 1)
 
     def on_simple_goal(self, msg):
         """RViz's 2D Nav Goal: forward it to our own action server, as move_base does."""
@@ -149,21 +156,25 @@ class SpatialHorizonNode:
     def pose_fresh(self):
         return self.pose is not None and rospy.get_time() - self.pose_time <= self.pose_timeout
 
-    def plan(self, goal, reason):
+    def plan(self, goal):
+        """(nav_msgs/Path, '') or (None, why)."""
         request = GetPlanRequest(goal=conv.pose_stamped(goal, self.frames.fixed_frame, rospy.Time.now()),
                                  tolerance=self.plan_tolerance)
         request.start.header.frame_id = self.frames.fixed_frame
         request.start.pose = conv.pose_stamped(self.pose, self.frames.fixed_frame, rospy.Time.now()).pose
+        seen = self.planner_status[1]
         try:
             self.make_plan.wait_for_service(timeout=5.0)
             response = self.make_plan.call(request)
         except (rospy.ServiceException, rospy.ROSException) as err:
             return None, 'make_plan call failed: %s' % err
         if not response.plan.poses:
-            rospy.sleep(0.05)       # let the planner's status arrive
-            why = self.planner_status if self.planner_status not in ('', 'ok') else 'empty plan'
-            return None, 'Failed to find a valid plan (%s)' % why
-        return response.plan, reason
+            # global_planner publishes its reason before it replies; a real move_base has no such topic.
+            if self.planner_status_sub.get_num_connections() > 0:
+                wait_until(lambda: self.planner_status[1] > seen, 1.0)
+            text = self.planner_status[0] if self.planner_status[1] > seen else ''
+            return None, 'Failed to find a valid plan (%s)' % (text if text not in ('', 'ok') else 'empty plan')
+        return response.plan, ''
 
     def hold(self):
         """Stop where the robot is: the current pose as the subgoal."""
@@ -209,11 +220,12 @@ class SpatialHorizonNode:
             if rospy.get_time() - start_time > 5.0:
                 raise GoalAborted('no robot pose on %s' % rospy.resolve_name('pose'))
             rate.sleep()
-        path, why = self.plan(goal, 'new_goal')
+        path, why = self.plan(goal)
         if path is None:
             raise GoalAborted(why)
-        self.adopt(path, goal)
-        failures = 0
+        with self.lock:
+            self.subgoals.start(conv.poses_from_path(path), goal, rospy.get_time())
+        self.plan_pub.publish(path)
         self.status_pub.publish(String(data='active'))
         while not rospy.is_shutdown():
             if self.server.is_preempt_requested():
@@ -224,51 +236,36 @@ class SpatialHorizonNode:
             if self.goal_timeout > 0 and now - start_time > self.goal_timeout:
                 raise GoalAborted('goal not reached within %.0f s' % self.goal_timeout)
             if self.pose_fresh():
-                los = self.line_of_sight()
+                pose = self.pose
                 with self.lock:
-                    subgoal = self.horizon.update(self.pose, now, los)
-                    blocked = self.replan_on_blocked and (self.horizon.path_blocked or
-                                                          self.vfh_status in ('detour', 'stuck'))
-                    reason = self.horizon.replan_reason(self.pose, now, blocked)
+                    step = self.subgoals.step(pose, now, self.fresh_costmap(), self.vfh_status)
                 stamp = rospy.Time.now()
-                self.subgoal_pub.publish(conv.pose_stamped(subgoal, self.frames.fixed_frame, stamp))
+                self.subgoal_pub.publish(conv.pose_stamped(step.subgoal, self.frames.fixed_frame, stamp))
                 self.server.publish_feedback(MoveBaseFeedback(
-                    base_position=conv.pose_stamped(self.pose, self.frames.fixed_frame, rospy.Time.now())))
-                if subgoal == self.horizon.goal and self.controller_status == 'reached' \
-                        and self.horizon.goal_reached(self.pose):
+                    base_position=conv.pose_stamped(pose, self.frames.fixed_frame, stamp)))
+                if self.subgoals.reached(pose, self.controller_status):
                     return 'succeeded', 'goal reached'
-                if reason is not None:
-                    failures = self.replan(goal, reason, failures)
+                if step.replan is not None:
+                    self.replan(goal, step.replan, pose)
             rate.sleep()
         return 'aborted', 'shutting down'
 
-    def replan(self, goal, reason, failures):
-        path, why = self.plan(goal, reason)
+    def replan(self, goal, reason, pose):
+        path, why = self.plan(goal)
+        now = rospy.get_time()
         if path is None:
-            failures += 1
-            rospy.logwarn('spatial_horizon: replan (%s) failed %d times: %s', reason, failures, why)
-            if failures >= self.horizon.params.max_replan_failures:
-                raise GoalAborted('%s after %d failed replans' % (why, failures))
             with self.lock:
-                self.horizon.path_time = rospy.get_time()
-            return failures
-        length = path_length(conv.poses_from_path(path))
+                abort = self.subgoals.replan_failed(now)
+            rospy.logwarn('spatial_horizon: replan (%s) failed %d times: %s', reason,
+                          self.subgoals.failures, why)
+            if abort:
+                raise GoalAborted('%s after %d failed replans' % (why, self.subgoals.failures))
+            return
         with self.lock:
-            accept = self.horizon.accept_replan(reason, length, self.pose)
-        if accept:
-            rospy.loginfo('spatial_horizon: replanned (%s), %.2f m', reason, length)
-            self.adopt(path, goal)
-        else:
-            with self.lock:
-                self.horizon.path_time = rospy.get_time()
-        return 0
-
-    def adopt(self, path, goal):
-        """Follow ``path``; its end is the goal (the planner may have moved a blocked goal)."""
-        poses = conv.poses_from_path(path)
-        with self.lock:
-            self.horizon.set_path(poses, (poses[-1].x, poses[-1].y, goal.theta), rospy.get_time())
-        self.plan_pub.publish(path)
+            adopted = self.subgoals.replanned(conv.poses_from_path(path), reason, pose, now)
+        if adopted:
+            rospy.loginfo('spatial_horizon: replanned (%s)', reason)
+            self.plan_pub.publish(path)
 
 
 def main():

@@ -1,24 +1,25 @@
 """vfh node: the obstacle filter between the spatial horizon and the controller.
 
-Thesis section 6.3.1 (``~variant: thesis``) or with the improvements of
-``omni_nav.core.vfh`` (``improved``, the default): footprint-aware line
-costs, hysteresis, a preference for the previous direction, escape.  With
-``~enabled`` false the subgoal passes straight through.
+Runs the stack's :class:`omni_nav.core.navigation.Obstacles` (thesis section
+6.3.1 with ``~preset: thesis``, or with the improvements of
+``omni_nav.core.vfh`` with ``improved``, the default) once for every
+subgoal the spatial horizon publishes, on the newest pose and costmap.  No
+costmap, or one older than the stack's max_costmap_age (1 s, by its stamp):
+the set-point is the robot's pose (``hold``).  With ``~enabled`` false the
+subgoal passes straight through.
 
 | parameter | default | meaning |
 |---|---|---|
-| ~robot | omni | robot YAML: footprint radii of the improved variant |
-| ~variant | improved | thesis or improved |
-| ~enabled | true | false: subgoal -> setpoint unchanged |
+| ~robot, ~preset, ~footprint_padding | omni, improved, preset's | the stack (core.navigation.nav_params) |
+| ~enabled | preset (off: false) | false: subgoal -> setpoint unchanged |
 | ~cost_threshold | thesis 50, improved 99 | lines at or above are blocked (0..100) |
-| ~footprint_padding | 0.05 | improved: margin around the footprint [m] |
 | ~slowdown_time | improved 0.15, thesis 0 | speed limit (clearance - margin) / this [s]; 0 = none |
 | ~slowdown_margin, ~min_speed | 0.02, 0.1 | clearance kept at the limit [m]; the limit's floor [m/s] |
-| ~min_radius, ~radius_step | 0.3, 0.2 | radius shrinking [m] |
-| ~rate | 10.0 | evaluations [Hz] |
-| ~max_costmap_age | 1.0 | older costmap -> hold position [s] |
-| ~subgoal_timeout | 0.5 | no fresh subgoal -> publish nothing [s] |
-| ~pose_timeout | 0.2 | [s] |
+| ~min_radius, ~radius_step, ~max_radius | 0.3, 0.2, 2.5 | radius shrinking [m] |
+| ~previous_weight, ~unknown_cost | preset | direction preference; cost of unknown cells |
+| ~hysteresis, ~escape | preset | improvements on or off |
+| ~subgoal_timeout | 0.5 | no fresh subgoal -> status idle [s] |
+| ~max_costmap_age, ~pose_timeout | 1.0, 0.2 (the stack's) | older costmap -> hold; older pose -> no set-point [s] |
 | ~costmap_topic | local_costmap | a real move_base: move_base/local_costmap/costmap (updates too) |
 | ~frame_id | map | fixed frame of costmap, subgoal and pose |
 
@@ -40,25 +41,29 @@ from std_msgs.msg import ColorRGBA, Float64, String
 from visualization_msgs.msg import Marker, MarkerArray
 
 from omni_nav.core.grid_map import GridMap
-from omni_nav.core.robot import load_robot
-from omni_nav.core.vfh import STUCK, VfhFilter, preset
+from omni_nav.core.navigation import HOLD, Obstacles
+from omni_nav.core.vfh import STUCK
 from omni_nav.ros import conversions as conv
-from omni_nav.ros.params import ParamError, get_choice, get_float, run_node
+from omni_nav.ros.params import ParamError, get_float, run_node, stack_params_from_ros
 
 OVERRIDES = {'cost_threshold': 'cost_threshold', 'min_radius': 'min_radius_m',
              'radius_step': 'radius_step_m', 'max_radius': 'max_radius_m',
-             'footprint_padding': 'footprint_padding_m', 'previous_weight': 'previous_weight',
-             'unknown_cost': 'unknown_cost', 'slowdown_time': 'slowdown_time_s',
-             'slowdown_margin': 'slowdown_margin_m', 'min_speed': 'min_speed_m_s'}
+             'previous_weight': 'previous_weight', 'unknown_cost': 'unknown_cost',
+             'slowdown_time': 'slowdown_time_s', 'slowdown_margin': 'slowdown_margin_m',
+             'min_speed': 'min_speed_m_s'}
 
 
-def vfh_params_from_ros(robot):
-    params = preset(get_choice('variant', 'improved', ('thesis', 'improved')), robot)
-    changes = {field: get_float(name, getattr(params, field)) for name, field in OVERRIDES.items()}
+def obstacle_params_from_ros():
+    """The stack's NavParams with this node's VFH overrides applied."""
+    _, nav = stack_params_from_ros()
+    vfh = nav.vfh
+    changes = {field: get_float(name, getattr(vfh, field)) for name, field in OVERRIDES.items()}
     for flag in ('hysteresis', 'escape', 'enabled'):
-        changes[flag] = bool(rospy.get_param('~' + flag, getattr(params, flag)))
+        changes[flag] = bool(rospy.get_param('~' + flag, getattr(vfh, flag)))
     try:
-        return params.with_values(**changes)
+        return nav.with_values(vfh=vfh.with_values(**changes),
+                               max_costmap_age_s=get_float('max_costmap_age', nav.max_costmap_age_s, minimum=0.01),
+                               pose_timeout_s=get_float('pose_timeout', nav.pose_timeout_s, minimum=0.01))
     except ValueError as err:
         raise ParamError(str(err)) from None
 
@@ -70,19 +75,17 @@ def cost_colour(cost, threshold):
 
 
 class VfhNode:
-    """Runs the filter on a timer with the newest subgoal, pose and costmap."""
+    """Filters every subgoal with the newest pose and costmap."""
 
     def __init__(self):
-        robot = load_robot(rospy.get_param('~robot', 'omni'))
-        self.filter = VfhFilter(vfh_params_from_ros(robot))
+        self.params = obstacle_params_from_ros()
+        self.obstacles = Obstacles(self.params)
         self.frame_id = rospy.get_param('~frame_id', 'map')
-        self.max_costmap_age = get_float('max_costmap_age', 1.0, minimum=0.01)
         self.subgoal_timeout = get_float('subgoal_timeout', 0.5, minimum=0.01)
-        self.pose_timeout = get_float('pose_timeout', 0.2, minimum=0.01)
         self.lock = threading.Lock()
-        self.grid = self.grid_time = None
-        self.subgoal = self.subgoal_time = None
-        self.pose = self.pose_time = None
+        self.grid = self.grid_stamp = None
+        self.subgoal_time = None
+        self.pose = self.pose_stamp = None
         self.status = None
         self.setpoint_pub = rospy.Publisher('setpoint', PoseStamped, queue_size=1)
         self.speed_limit_pub = rospy.Publisher('~speed_limit', Float64, queue_size=1)
@@ -91,11 +94,11 @@ class VfhNode:
         topic = rospy.get_param('~costmap_topic', 'local_costmap')
         rospy.Subscriber(topic, OccupancyGrid, self.on_costmap, queue_size=1)
         rospy.Subscriber(topic + '_updates', OccupancyGridUpdate, self.on_costmap_update, queue_size=5)
-        rospy.Subscriber('subgoal', PoseStamped, self.on_subgoal, queue_size=1)
         rospy.Subscriber('pose', PoseStamped, self.on_pose, queue_size=1)
         rospy.Subscriber('odom', Odometry, self.on_pose, queue_size=1)
+        rospy.Subscriber('subgoal', PoseStamped, self.on_subgoal, queue_size=1)
         self.publish_status('idle')
-        rospy.Timer(rospy.Duration(1.0 / get_float('rate', 10.0, minimum=1.0)), self.on_timer)
+        rospy.Timer(rospy.Duration(0.1), self.on_watchdog)
 
     def in_frame(self, frame, what):
         if frame.lstrip('/') in ('', self.frame_id):
@@ -104,6 +107,11 @@ class VfhNode:
                                % (what, frame, self.frame_id))
         return False
 
+    @staticmethod
+    def stamp_of(msg):
+        """The time the data was made: the header stamp, or now for an unstamped message."""
+        return msg.header.stamp.to_sec() if not msg.header.stamp.is_zero() else rospy.get_time()
+
     def on_costmap(self, msg):
         if not self.in_frame(msg.header.frame_id, 'costmap'):
             with self.lock:
@@ -111,7 +119,7 @@ class VfhNode:
             return
         with self.lock:
             self.grid = conv.grid_from_msg(msg)
-            self.grid_time = rospy.get_time()
+            self.grid_stamp = self.stamp_of(msg)
 
     def on_costmap_update(self, msg):
         """Patch the costmap as costmap_2d's costmap_updates describe."""
@@ -122,55 +130,48 @@ class VfhNode:
             data = self.grid.data.copy()
             data[msg.y:msg.y + msg.height, msg.x:msg.x + msg.width] = patch
             self.grid = GridMap(data, self.grid.resolution, self.grid.origin)
-            self.grid_time = rospy.get_time()
-
-    def on_subgoal(self, msg):
-        frame, pose = conv.pose2d_from_msg(msg)
-        if pose.is_finite() and self.in_frame(frame, 'subgoal'):
-            self.subgoal, self.subgoal_time = pose, rospy.get_time()
+            self.grid_stamp = self.stamp_of(msg)
 
     def on_pose(self, msg):
         frame, pose = conv.pose2d_from_msg(msg)
         if pose.is_finite() and self.in_frame(frame, 'pose'):
-            self.pose, self.pose_time = pose, rospy.get_time()
+            with self.lock:
+                self.pose, self.pose_stamp = pose, rospy.get_time()
 
     def publish_status(self, status):
         if status != self.status:
             self.status = status
             self.status_pub.publish(String(data=status))
 
-    def publish_setpoint(self, pose, speed_limit=math.inf):
-        self.setpoint_pub.publish(conv.pose_stamped(pose, self.frame_id, rospy.Time.now()))
-        self.speed_limit_pub.publish(Float64(data=speed_limit if math.isfinite(speed_limit) else 0.0))
-
-    def on_timer(self, _event):
-        now = rospy.get_time()
-        with self.lock:
-            subgoal, pose, grid = self.subgoal, self.pose, self.grid
-            grid_age = now - self.grid_time if self.grid_time is not None else math.inf
-        if subgoal is None or now - self.subgoal_time > self.subgoal_timeout:
+    def on_watchdog(self, _event):
+        if self.subgoal_time is None or rospy.get_time() - self.subgoal_time > self.subgoal_timeout:
             self.publish_status('idle')
+
+    def on_subgoal(self, msg):
+        frame, subgoal = conv.pose2d_from_msg(msg)
+        if not (subgoal.is_finite() and self.in_frame(frame, 'subgoal')):
             return
-        if pose is None or now - self.pose_time > self.pose_timeout:
+        now = rospy.get_time()
+        self.subgoal_time = now
+        with self.lock:
+            pose, pose_stamp, grid, grid_stamp = self.pose, self.pose_stamp, self.grid, self.grid_stamp
+        if pose is None or now - pose_stamp > self.params.pose_timeout_s:
+            rospy.logwarn_throttle(2.0, 'vfh: no fresh pose; subgoal not filtered')
             return
-        params = self.filter.params
-        if not params.enabled or pose.distance_to(subgoal) < params.min_radius_m:
-            self.publish_setpoint(subgoal)
-            self.publish_status('disabled' if not params.enabled else 'clear')
-            return
-        if grid is None or grid_age > self.max_costmap_age:
+        grid_age = now - grid_stamp if grid_stamp is not None else math.inf
+        step = self.obstacles.step(pose, subgoal, grid, grid_age)
+        if step.status == HOLD:
             rospy.logwarn_throttle(2.0, 'vfh: no costmap for %.1f s; holding position' % grid_age)
-            self.publish_setpoint(pose)
-            self.publish_status('hold')
-            return
-        result = self.filter.filter(grid, pose, subgoal)
-        if result.status == STUCK:
+        elif step.status == STUCK:
             rospy.logerr_throttle(2.0, 'vfh: no free direction down to %.2f m; holding position'
-                                  % params.min_radius_m)
-        self.publish_setpoint(result.setpoint, result.speed_limit_m_s)
-        self.publish_status(result.status)
-        if self.rays_pub.get_num_connections() > 0:
-            self.rays_pub.publish(self.markers(pose, result))
+                                  % self.obstacles.filter.params.min_radius_m)
+        stamp = rospy.Time.now()
+        self.setpoint_pub.publish(conv.pose_stamped(step.setpoint, self.frame_id, stamp))
+        limit = step.speed_limit_m_s
+        self.speed_limit_pub.publish(Float64(data=limit if math.isfinite(limit) else 0.0))
+        self.publish_status(step.status)
+        if step.result is not None and self.rays_pub.get_num_connections() > 0:
+            self.rays_pub.publish(self.markers(pose, step.result))
 
     def markers(self, pose, result):
         stamp = rospy.Time.now()
@@ -189,7 +190,7 @@ class VfhNode:
         for angle, cost in zip(result.angles[::2], result.costs[::2]):
             end = Point(pose.x + result.radius_m * math.cos(angle),
                         pose.y + result.radius_m * math.sin(angle), 0.05)
-            colour = cost_colour(cost, self.filter.params.cost_threshold)
+            colour = cost_colour(cost, self.obstacles.filter.params.cost_threshold)
             rays.points += [centre, end]
             rays.colors += [colour, colour]
             circle.points.append(end)
