@@ -51,8 +51,7 @@ class Simulation:
         self.in_collision = hit
         self.collisions += int(new)
         self.min_clearance = min(self.min_clearance,
-                                 0.0 if hit else world_clearance(self.world, self.robot.footprint,
-                                                                     self.pose))
+                                 0.0 if hit else world_clearance(self.world, self.robot.footprint, self.pose))
         return new
 
     def mocap(self, t):

@@ -20,7 +20,7 @@ preempted by a new goal; a cancel holds the robot where it is.
 | ~plan_tolerance | 0.5 | GetPlan tolerance [m] |
 | ~goal_timeout | 0.0 | abort after this long [s], 0 = never |
 | ~pose_timeout | 0.2 | the pose is stale after [s] |
-| ~line_of_sight | preset (improved: true) | pull a subgoal hidden behind an obstacle back along the path (needs ``local_costmap``) |
+| ~line_of_sight | preset (improved: true) | pull hidden subgoals back along the path (needs ``local_costmap``) |
 | ~frame_id | map | fixed frame |
 | lookahead_m ... max_replan_failures | core HorizonParams, cfg/SpatialHorizon.cfg | dynamic_reconfigure, see README |
 
