@@ -53,7 +53,7 @@ catkin-lint: debs
 
 unit: build
 	@echo "== pytest (no ROS master)"
-	@$(ENV) $(PYTHON) -m pytest -q -p no:cacheprovider test/unit
+	@$(ENV) $(PYTHON) -m pytest -q -rs -p no:cacheprovider test/unit
 
 rostest: build
 	@echo "== rostest (real rosmaster and roslaunch)"

@@ -84,10 +84,17 @@ class ControllerIO(unittest.TestCase):
     def test_3_bad_input_is_refused(self):
         self.send_goal((0.0, 0.0, 0.0))
         self.assertTrue(wait_until(lambda: self.status in ('reached', 'idle'), 5.0))
+        with self.lock:
+            before = len(self.cmds)
         self.send_goal((math.nan, 1.0, 0.0))
         self.send_goal((1.0, 1.0, 0.0), frame='odom')
-        rospy.sleep(0.3)
-        self.assertFalse(self.moving(), 'NaN or wrong-frame set-point moved the robot')
+        # The controller keeps commanding (it is alive) and every command is zero.
+        self.assertTrue(wait_until(lambda: len(self.cmds) >= before + 50, 5.0), 'no cmd_vel: controller dead?')
+        with self.lock:
+            after = self.cmds[before:]
+        self.assertTrue(all(c[1:] == (0.0, 0.0, 0.0) for c in after),
+                        'NaN or wrong-frame set-point moved the robot')
+        self.assertIn(self.status, ('reached', 'idle'))
         # NaN poses are ignored: the last good one ages out and the robot stops.
         self.send_goal((1.0, 0.0, 0.0))
         self.assertTrue(wait_until(self.moving, 2.0))

@@ -20,6 +20,8 @@ class Navigation(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.truth = None
+        cls.speed = math.inf
+        cls.track = []
         cls.results = []
         cls.collided = False
         rospy.Subscriber('simulator/ground_truth', Odometry, cls.on_truth)
@@ -34,6 +36,20 @@ class Navigation(unittest.TestCase):
     @classmethod
     def on_truth(cls, msg):
         cls.truth = conv.pose2d_from_msg(msg)[1]
+        t = msg.twist.twist
+        cls.speed = math.hypot(t.linear.x, t.linear.y) + abs(t.angular.z)
+        cls.track.append((msg.header.stamp.to_sec(), cls.truth))
+
+    def wait_still(self, timeout_s=10.0):
+        """Wait (ROS time) until the robot has come to rest (< 1 mm/s)."""
+        self.assertTrue(wait_until(lambda: self.speed < 1e-3, timeout_s), 'still moving at %.3f' % self.speed)
+
+    def drift_over(self, seconds):
+        """Largest distance [m] the robot moves from where it is over the next ``seconds`` (ROS time)."""
+        start = rospy.get_time()
+        self.assertTrue(wait_until(lambda: self.track[-1][0] >= start + seconds, seconds + 10.0))
+        held = [p for t, p in self.track if t >= start]
+        return max(math.hypot(p.x - held[0].x, p.y - held[0].y) for p in held)
 
     @classmethod
     def on_collision(cls, msg):
@@ -68,7 +84,7 @@ class Navigation(unittest.TestCase):
         self.assertFalse(self.collided)
 
     def test_3_unreachable_and_bad_goals_abort_with_a_reason(self):
-        rospy.sleep(1.5)           # let the robot settle after the last goal
+        self.wait_still()
         before = self.truth
         state, text = self.action_goal((9.0, 9.0, 0.0))
         self.assertEqual(state, GoalStatus.ABORTED)
@@ -79,8 +95,8 @@ class Navigation(unittest.TestCase):
         state, text = self.action_goal((0.0, 0.0, 0.0), frame='no_such_frame')
         self.assertEqual(state, GoalStatus.ABORTED)
         self.assertIn('no transform', text)
-        rospy.sleep(0.5)
         self.assertLess(math.hypot(self.truth.x - before.x, self.truth.y - before.y), 0.05)
+        self.assertLess(self.drift_over(0.5), 0.01)
 
     def test_4_cancel_stops_the_robot(self):
         self.client.send_goal(MoveBaseGoal(target_pose=conv.pose_stamped((2.8, -1.2, 0.0), 'map',
@@ -91,10 +107,8 @@ class Navigation(unittest.TestCase):
         self.client.cancel_goal()
         self.assertTrue(self.client.wait_for_result(rospy.Duration(5.0)))
         self.assertEqual(self.client.get_state(), GoalStatus.PREEMPTED)
-        rospy.sleep(2.0)
-        held = self.truth
-        rospy.sleep(1.0)
-        self.assertLess(math.hypot(self.truth.x - held.x, self.truth.y - held.y), 0.02)
+        self.wait_still()                  # it brakes from up to 1.2 m/s: about 1 s
+        self.assertLess(self.drift_over(1.0), 0.02)
 
 
 if __name__ == '__main__':

@@ -22,6 +22,7 @@ class ReachGoal(unittest.TestCase):
 
     def setUp(self):
         self.truth = None
+        self.speed = math.inf
         self.status = None
         rospy.Subscriber('simulator/ground_truth', Odometry, self.on_truth)
         rospy.Subscriber('pid_controller/status', String, lambda m: setattr(self, 'status', m.data))
@@ -30,6 +31,8 @@ class ReachGoal(unittest.TestCase):
 
     def on_truth(self, msg):
         self.truth = conv.pose2d_from_msg(msg)[1]
+        t = msg.twist.twist
+        self.speed = math.hypot(t.linear.x, t.linear.y) + abs(t.angular.z)
 
     def test_reaches_goal(self):
         self.assertTrue(wait_until(lambda: self.truth is not None and self.status is not None, 20.0))
@@ -37,7 +40,7 @@ class ReachGoal(unittest.TestCase):
         self.goal_pub.publish(conv.pose_stamped(goal, 'map', rospy.Time.now()))
         self.assertTrue(wait_until(lambda: self.status == 'reached', 30.0),
                         'status %r, pose %r' % (self.status, self.truth))
-        rospy.sleep(0.5)
+        self.assertTrue(wait_until(lambda: self.speed < 1e-3, 10.0), 'still moving')
         self.assertLess(math.hypot(self.truth.x - goal[0], self.truth.y - goal[1]), 0.06)
         self.assertLess(abs(self.truth.theta - goal[2]), 0.06)
 
@@ -57,7 +60,9 @@ class ReachGoal(unittest.TestCase):
         self.goal_pub.publish(conv.pose_stamped(exp.goal, 'map', rospy.Time.now()))
         self.assertTrue(wait_until(lambda: self.status == 'moving', 5.0))
         self.assertTrue(wait_until(lambda: self.status == 'reached', 30.0))
-        rospy.sleep(1.0)
+        reached_at = rospy.get_time()
+        # Record one more second of the settled robot, as the headless run does (settle_after_s).
+        self.assertTrue(wait_until(lambda: samples[-1][0] >= reached_at + 1.0, 10.0))
         ros = axis_metrics([s[0] for s in samples], [s[1] for s in samples], exp.goal)
         run = run_scenario(Scenario(load_robot('omni'), exp.start, [exp.goal]))
         headless = axis_metrics(run.t, run.pose, exp.goal)

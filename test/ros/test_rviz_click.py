@@ -5,8 +5,9 @@ The test starts Xvfb and RViz (software OpenGL) itself, calibrates the view
 by clicking two points with the Publish Point tool (their /clicked_point
 gives the pixel -> map transform), then click-drags the 2D Nav Goal tool at
 a chosen map position and heading, and checks that the simulated robot gets
-there.  A screenshot is saved as a test artefact (~screenshot).  Without an
-X server it is skipped with the reason, never passed.
+there.  A screenshot is saved as a test artefact (~screenshot).  Xvfb, xdotool
+and rviz are dependencies the Makefile installs: without them the test fails
+with the reason (a skip would count as a pass).
 """
 import math
 import os
@@ -38,7 +39,7 @@ class RvizClick(unittest.TestCase):
         self.procs = []
         for tool in ('Xvfb', 'xdotool', 'rviz'):
             if shutil.which(tool) is None:
-                self.skipTest('%s is not installed' % tool)
+                self.fail('%s is not installed (make debs installs it)' % tool)
         xvfb = subprocess.Popen(['Xvfb', DISPLAY, '-screen', '0', '1280x800x24', '-nolisten', 'tcp'],
                                 stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
         self.procs.append(xvfb)
@@ -48,7 +49,7 @@ class RvizClick(unittest.TestCase):
             time.sleep(0.05)
         if not os.path.exists(socket):
             err = xvfb.stderr.read().decode(errors='replace')[-300:] if xvfb.poll() is not None else 'timeout'
-            self.skipTest('cannot start Xvfb on %s: %s' % (DISPLAY, err))
+            self.fail('cannot start Xvfb on %s: %s' % (DISPLAY, err))
         env = dict(os.environ, DISPLAY=DISPLAY, LIBGL_ALWAYS_SOFTWARE='1')
         config = rospy.get_param('~rviz_config')
         self.procs.append(subprocess.Popen(['rviz', '-d', config], env=env, stdout=subprocess.DEVNULL,
@@ -95,17 +96,17 @@ class RvizClick(unittest.TestCase):
     def test_nav_goal_click_drives_the_robot(self):
         self.assertTrue(wait_for_clock())
         wid, g = self.window()
-        time.sleep(8.0)                      # let RViz load the displays
-        # Two reference clicks in the render area (right of the Displays panel).
+        # Two reference clicks in the render area (right of the Displays panel), repeated
+        # until RViz has loaded its displays and answers them.
         ax, ay = g['X'] + int(g['WIDTH'] * 0.55), g['Y'] + int(g['HEIGHT'] * 0.45)
         bx, by = ax + 200, ay + 150
         a = b = None
-        for _ in range(5):
+        end = time.monotonic() + 90.0
+        while time.monotonic() < end:
             a = self.click_point(wid, ax, ay)
             b = self.click_point(wid, bx, by)
             if a and b:
                 break
-            time.sleep(2.0)
         self.assertTrue(a and b, 'Publish Point clicks gave no /clicked_point')
         sx, sy = (b[0] - a[0]) / (bx - ax), (b[1] - a[1]) / (by - ay)      # metres per pixel
         self.assertGreater(sx, 0)

@@ -10,7 +10,7 @@ from geometry_msgs.msg import PoseStamped
 from rosgraph_msgs.msg import Clock
 from sensor_msgs.msg import LaserScan
 
-from omni_nav.ros.waiting import wait_for_clock
+from omni_nav.ros.waiting import wait_for_clock, wait_until
 
 
 class SimulatorRates(unittest.TestCase):
@@ -24,7 +24,9 @@ class SimulatorRates(unittest.TestCase):
         self.assertTrue(wait_for_clock())
         buffer = tf2_ros.Buffer()
         tf2_ros.TransformListener(buffer)
-        rospy.sleep(4.0)           # sim time
+        # Collect 4 s of sim time: 28 scans, 480 poses, 2400 clock ticks.
+        self.assertTrue(wait_until(lambda: len(stamps['scan']) > 1 and stamps['scan'][-1] - stamps['scan'][0] >= 4.0,
+                                   60.0), 'fewer than 4 s of scans')
         for name, rate in (('pose', 120.0), ('scan', 7.0), ('clock', 600.0)):
             t = stamps[name]
             self.assertGreater(len(t), 3, name)

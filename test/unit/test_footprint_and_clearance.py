@@ -4,7 +4,7 @@ import math
 import numpy as np
 import pytest
 
-from omni_nav.core.footprint import ConfigurationSpace, cspace_clearance
+from omni_nav.core.footprint import ConfigurationSpace, cspace_clearance, footprint_values
 from omni_nav.core.geometry import Pose2D
 from omni_nav.core.grid_map import GridMap
 from omni_nav.core.planner import GlobalPlanner, PlannerParams, PlanningError
@@ -22,18 +22,29 @@ def grid_with(cells, size=80, res=0.05):
     return GridMap(data, res, (0.0, 0.0, 0.0))
 
 
-def test_cache_recomputes_for_a_new_array_and_reuses_the_same_one():
+def test_cache_reuses_the_values_for_the_same_costmap_and_heading():
     space = ConfigurationSpace(RECT)
     first = grid_with([(slice(40, 42), slice(40, 42))])
     v1 = space.values(first, 0.0, 0.05)
     assert space.values(first, 0.001, 0.05) is v1           # same costmap, heading within rounding
-    moved = grid_with([(slice(10, 12), slice(10, 12))])
-    v2 = space.values(moved, 0.0, 0.05)
-    assert v2 is not v1 and v2[11, 11] == 100 and v2[41, 41] == 0
-    # A fresh array equal in shape (an allocator may hand out the freed address) is never stale.
-    del first, v1
-    again = grid_with([(slice(60, 62), slice(60, 62))])
-    assert space.values(again, 0.0, 0.05)[61, 61] == 100
+    assert space.values(first, 0.5, 0.05) is not v1         # another heading
+
+
+def test_cache_is_never_stale_when_freed_arrays_are_reallocated():
+    """Allocate, use, free, reallocate: CPython hands a freed array's address (its id) to the
+    next array of the same size, so a cache keyed on id() returns another costmap's values.
+    Each costmap here differs (one obstacle at a new place); the oracle is footprint_values."""
+    space = ConfigurationSpace(RECT)
+    rng = np.random.default_rng(3)
+    ids = []
+    for _ in range(40):
+        r, c = rng.integers(5, 75, size=2)
+        grid = grid_with([(slice(r, r + 2), slice(c, c + 2))])
+        ids.append(id(grid.data))
+        np.testing.assert_array_equal(space.values(grid, 0.0, 0.05),
+                                      footprint_values(grid.data, grid.resolution, RECT, 0.0, 0.05))
+        del grid
+    assert len(set(ids)) < len(ids), 'no address was reused: the hazard was not exercised'
 
 
 def test_cspace_clearance_measures_the_gap_to_a_wall():

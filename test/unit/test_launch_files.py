@@ -1,8 +1,9 @@
 """Every launch file resolves (args, includes, nodes) in the built workspace."""
-import shutil
 import subprocess
 
 import pytest
+
+from needs import ros_environment
 
 CASES = [
     ('sim.launch', []), ('sim.launch', ['robot:=mecanum', 'world:=u_shape', 'vfh:=thesis', 'rviz:=true']),
@@ -12,13 +13,11 @@ CASES = [
 ]
 
 
-@pytest.mark.skipif(shutil.which('roslaunch') is None, reason='roslaunch not on PATH (source the workspace)')
 @pytest.mark.parametrize('launch,args', CASES)
 def test_launch_file_resolves(launch, args):
+    ros_environment()
     out = subprocess.run(['roslaunch', '--nodes', 'omni_nav', launch] + args, capture_output=True, text=True,
                          timeout=60, check=False)
-    if 'not a package' in out.stderr or 'ResourceNotFound' in out.stderr:
-        pytest.skip('omni_nav is not on ROS_PACKAGE_PATH')
     assert out.returncode == 0, out.stderr
     nodes = out.stdout.split()
     assert nodes, 'no nodes'
@@ -31,10 +30,8 @@ def test_launch_file_resolves(launch, args):
 
 
 def test_kp_override_reaches_the_controller():
-    if shutil.which('roslaunch') is None:
-        pytest.skip('roslaunch not on PATH')
+    ros_environment()
     out = subprocess.run(['roslaunch', '--dump-params', 'omni_nav', 'controller.launch', 'kp:=1.5'],
                          capture_output=True, text=True, timeout=60, check=False)
-    if out.returncode != 0:
-        pytest.skip(out.stderr.strip()[:200])
+    assert out.returncode == 0, out.stderr
     assert "/pid_controller/kp_x: 1.5" in out.stdout

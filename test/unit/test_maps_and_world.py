@@ -7,6 +7,7 @@ import pytest
 
 from omni_nav.core.grid_map import GridMap, MapLoadError, image_to_occupancy, load_map_yaml
 from omni_nav.sim.barn import barn_dir, barn_indices, load_barn
+from needs import benchmark_dir
 from omni_nav.sim.lidar import Lidar, LidarSpec
 from omni_nav.sim.world import (Obstacle, World, WorldError, world_clearance, footprint_collides,
                                 load_world)
@@ -141,8 +142,7 @@ def test_collision_touching_and_not():
 
 
 def test_barn_world():
-    if not os.path.isdir(barn_dir()):
-        pytest.skip('BARN data not found at %s' % barn_dir())
+    benchmark_dir('barn')
     assert len(barn_indices()) == 50
     case = load_barn(0)
     assert case.goal[0] - case.start[0] == pytest.approx(10.0)

@@ -13,8 +13,7 @@ from omni_nav.core.grid_map import GridMap
 from omni_nav.core.grid_search import search
 from omni_nav.core.movingai import read_map, read_scen
 from omni_nav.core.planner import GlobalPlanner, PlannerParams, PlanningError
-
-MOVINGAI = os.path.join(os.path.dirname(__file__), '..', '..', '..', 'shared', 'benchmarks', 'movingai')
+from needs import benchmark_dir
 
 
 def test_translation_table_matches_costmap_2d():
@@ -49,9 +48,11 @@ def test_from_occupancy_inverts_the_table_where_it_can():
     assert np.all(cm.to_occupancy(back) == values)
 
 
-def reference_dijkstra(passable, start, goal):
-    """scipy's Dijkstra on the explicit 8-connected, no-corner-cutting graph."""
-    h, w = passable.shape
+def reference_dijkstra(multiplier, start, goal):
+    """scipy's Dijkstra on the explicit 8-connected, no-corner-cutting graph: a step costs its
+    length (1 or sqrt 2 cells) times the multiplier of the cell entered; < 0 is impassable."""
+    h, w = multiplier.shape
+    passable = multiplier >= 0
     rows, cols, weights = [], [], []
     for r, c in itertools.product(range(h), range(w)):
         if not passable[r, c]:
@@ -63,9 +64,51 @@ def reference_dijkstra(passable, start, goal):
                     continue
                 rows.append(r * w + c)
                 cols.append(nr * w + nc)
-                weights.append(math.hypot(dr, dc))
+                weights.append(math.hypot(dr, dc) * multiplier[nr, nc])
     graph = csr_matrix((weights, (rows, cols)), shape=(h * w, h * w))
     return dijkstra(graph, indices=start[0] * w + start[1])[goal[0] * w + goal[1]]
+
+
+def path_cost(multiplier, cells):
+    """Cost of a cell path by the same rule, recomputed from the cells alone."""
+    return sum(math.hypot(r1 - r0, c1 - c0) * multiplier[r1, c1]
+               for (r0, c0), (r1, c1) in zip(cells[:-1], cells[1:]))
+
+
+@pytest.mark.parametrize('seed', range(6))
+@pytest.mark.parametrize('use_astar', [True, False])
+def test_weighted_search_is_optimal_against_scipy(seed, use_astar):
+    """Cell costs matter: random multipliers 1..20 (a few cells very expensive)."""
+    rng = np.random.default_rng(100 + seed)
+    mult = 1.0 + rng.random((16, 20)) * 4.0
+    mult[rng.random(mult.shape) < 0.15] = 20.0
+    mult[rng.random(mult.shape) < 0.15] = -1.0
+    mult[0, 0] = mult[-1, -1] = 1.0
+    expected = reference_dijkstra(mult, (0, 0), (15, 19))
+    cost, cells, _ = search(mult, (0, 0), (15, 19), use_astar)
+    if math.isinf(expected):
+        assert math.isinf(cost)
+        return
+    assert cost == pytest.approx(expected, rel=1e-12)
+    assert path_cost(mult, cells) == pytest.approx(expected, rel=1e-12)
+
+
+def test_planner_pays_for_inflation_as_global_planner_does():
+    """Through GlobalPlanner: the unsmoothed path is the cheapest on its own cost multiplier,
+    and that optimum is costlier than the uniform-cost one (the inflation is priced in)."""
+    data = np.zeros((30, 40), dtype=np.int8)
+    data[8:22, 18:21] = 100
+    planner = GlobalPlanner(PlannerParams(inscribed_radius_m=0.1, inflation_radius_m=0.6, smooth=False))
+    planner.set_map(GridMap(data, 0.05, (0.0, 0.0, 0.0)))
+    start, goal = (3, 15), (26, 15)          # (row, col)
+    plan = planner.plan(planner.grid.cell_to_world(start[1], start[0]) + (0.0,),
+                        planner.grid.cell_to_world(goal[1], goal[0]) + (0.0,))
+    cells = [tuple(int(v) for v in planner.grid.world_to_cell(x, y))[::-1] for x, y, _ in plan.poses]
+    mult = planner.multiplier
+    expected = reference_dijkstra(mult, start, goal)
+    assert path_cost(mult, cells) == pytest.approx(expected, rel=1e-9)
+    uniform = reference_dijkstra(np.where(mult >= 0, 1.0, -1.0), start, goal)
+    assert expected > 1.05 * uniform * mult[mult >= 0].min()
 
 
 @pytest.mark.parametrize('seed', range(6))
@@ -74,7 +117,7 @@ def test_search_is_optimal_and_paths_are_valid(seed, use_astar):
     rng = np.random.default_rng(seed)
     passable = rng.random((18, 22)) > 0.3
     passable[0, 0] = passable[-1, -1] = True
-    expected = reference_dijkstra(passable, (0, 0), (17, 21))
+    expected = reference_dijkstra(np.where(passable, 1.0, -1.0), (0, 0), (17, 21))
     cost, cells, _ = search(np.where(passable, 1.0, -1.0), (0, 0), (17, 21), use_astar)
     if math.isinf(expected):
         assert math.isinf(cost) and cells == []
@@ -164,11 +207,9 @@ MOVINGAI_SAMPLE = [('dao', 'arena2'), ('rooms', '8room_000'), ('mazes', 'maze512
 
 @pytest.mark.parametrize('folder,name', MOVINGAI_SAMPLE)
 def test_movingai_optimal_lengths(folder, name):
-    scen_path = os.path.join(MOVINGAI, 'scen', folder, name + '.map.scen')
-    if not os.path.exists(scen_path):
-        pytest.skip('Moving AI data not found at %s' % MOVINGAI)
-    scenarios = read_scen(scen_path)
-    grid = read_map(os.path.join(MOVINGAI, scenarios[0].map_name))
+    movingai = benchmark_dir('movingai')
+    scenarios = read_scen(os.path.join(movingai, 'scen', folder, name + '.map.scen'))
+    grid = read_map(os.path.join(movingai, scenarios[0].map_name))
     mult = np.where(grid, 1.0, -1.0)
     for s in scenarios[::max(1, len(scenarios) // 12)]:
         cost, _, _ = search(mult, (s.start[1], s.start[0]), (s.goal[1], s.goal[0]))

@@ -9,7 +9,8 @@ from omni_nav.core.position_controller import ControllerParams
 from omni_nav.core.robot import AxisModel, load_robot
 from omni_nav.core.thesis_experiments import EXPERIMENTS, MECANUM_WAYPOINTS
 from omni_nav.sim.faults import Faults
-from omni_nav.sim.plant import BlackBoxPlant, KinematicPlant, lag_step
+from omni_nav.core.first_order import lag_step
+from omni_nav.sim.plant import BlackBoxPlant, KinematicPlant
 from omni_nav.sim.runner import Scenario, run_scenario
 from omni_nav.tools.step_analysis import axis_metrics
 

@@ -6,9 +6,11 @@ import pytest
 
 from omni_nav.core.position_controller import ControllerParams
 from omni_nav.core.robot import load_robot
+from omni_nav.sim.barn import SUCCESS_RADIUS_M, TIME_LIMIT_S, load_barn
 from omni_nav.core.navigation import nav_params
 from omni_nav.sim.runner import Scenario, run_scenario
 from omni_nav.sim.world import load_world
+from needs import benchmark_dir
 
 MAPS = os.path.join(os.path.dirname(__file__), '..', '..', 'maps')
 
@@ -40,21 +42,22 @@ def test_path_following_with_integral_action_under_3_cm(robot_name):
     assert mean_err < 0.03
 
 
-def test_the_thesis_vfh_oscillates_in_front_of_the_obstacle_without_touching_it():
-    """Section 6.3.1 as written: the alternating left/right scan flips sides every cycle
-    in front of a wide obstacle (the oscillation the thesis names as its limit)."""
+def test_the_thesis_vfh_is_stuck_in_front_of_the_obstacle_and_holds_still():
+    """Section 6.3.1 as written (point robot, threshold 50 on the inflated costmap) in front
+    of a wide obstacle: no direction is admissible down to the minimum radius, so the robot
+    stops 0.3 m before the face and stays there - the limit the thesis names."""
     robot = load_robot('mecanum')
     world = load_world(os.path.join(MAPS, 'world_single_obstacle.yaml'))
     run = run_scenario(Scenario(robot, world.start, [world.goal], world=world,
                                 nav=nav_params(robot, 'thesis'), timeout_s=20.0))
     assert not run.reached
     assert run.collisions == 0
-    late = run.t > 5.0
     front_x = min(x for x, _ in world.obstacles[0].points)
+    late = run.t > 5.0
     assert run.pose[late, 0].max() < front_x              # it never gets past the obstacle's face
-    vy = run.cmd_body[late, 1]
-    flips = np.count_nonzero(np.diff(np.sign(vy[np.abs(vy) > 0.5])) != 0)
-    assert flips >= 10                                     # full-speed side changes, 15 s
+    assert run.stuck_events > 100                          # stuck on most of the 150 cycles
+    drift = np.hypot(*(run.pose[late, :2] - run.pose[late][0, :2]).T).max()
+    assert drift < 0.01                                    # and holds still
 
 
 def test_unreachable_goal_is_aborted_with_reason():
@@ -70,9 +73,7 @@ def test_unreachable_goal_is_aborted_with_reason():
 @pytest.mark.parametrize('index', [24, 114, 186, 258])
 def test_barn_worlds_the_first_version_failed(index):
     """BARN protocol (1 m success radius, 100 s): collisions in 186 and 258, time-outs in 24 and 114."""
-    from omni_nav.sim.barn import SUCCESS_RADIUS_M, TIME_LIMIT_S, barn_dir, load_barn
-    if not os.path.isdir(barn_dir()):
-        pytest.skip('BARN data not found at %s' % barn_dir())
+    benchmark_dir('barn')
     robot = load_robot('mecanum')
     case = load_barn(index)
     run = run_scenario(Scenario(robot, case.start, [case.goal], world=case.world,

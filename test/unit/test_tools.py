@@ -4,8 +4,12 @@ import math
 import numpy as np
 import pytest
 
+from omni_nav.core.first_order import lag_step
+from omni_nav.core.geometry import world_to_body
 from omni_nav.core.identification import find_steps, identify, simulate_axis, world_commands
-from omni_nav.core.tuning import closed_loop_matrix, ziegler_nichols
+from omni_nav.core.robot import AxisModel, load_robot
+from omni_nav.core.tuning import ziegler_nichols
+from omni_nav.sim.plant import BlackBoxPlant
 from omni_nav.tools import estimate_model, step_report, tune_pid
 from omni_nav.tools.records import write_csv
 from omni_nav.tools.step_analysis import split_by_setpoint
@@ -14,7 +18,10 @@ TRUE = {'x': (0.85, 0.22), 'y': (0.78, 0.18), 'theta': (0.9, 0.1)}
 
 
 def synthetic_steps(seed=0, noise=0.002):
-    """Step tests on each axis (as identification_run does) through known k, tau, plus noise."""
+    """Step tests on each axis (as identification_run does) through known k, tau, plus noise.
+
+    The robot is the simulator's BlackBoxPlant (checked against a fine Euler integration in
+    test_plant_and_runner), not the fitter's own model, so a fault in the fit shows."""
     rng = np.random.default_rng(seed)
     dt = 1.0 / 120.0
     plan = []
@@ -35,8 +42,13 @@ def synthetic_steps(seed=0, noise=0.002):
         t += n * dt
     t = np.concatenate(t_all)
     u = np.concatenate(u_all)
-    pose = np.stack([simulate_axis(t, u[:, a], 0.0, *TRUE[name]) for a, name in enumerate(('x', 'y', 'theta'))],
-                    axis=1)
+    plant = BlackBoxPlant([AxisModel(*TRUE[name]) for name in ('x', 'y', 'theta')])
+    pose = [tuple(plant.pose)]
+    for i in range(1, len(t)):
+        # World-frame command held over the sample, as the thesis identified the model.
+        pose.append(tuple(plant.step(world_to_body(u[i - 1], plant.pose.theta), t[i] - t[i - 1])))
+    pose = np.array(pose)
+    pose[:, 2] = np.unwrap(pose[:, 2])
     pose += rng.normal(0.0, noise, pose.shape)
     return t, u, pose
 
@@ -48,6 +60,14 @@ def test_identify_recovers_known_parameters_within_5_percent():
     for axis, (k, tau) in TRUE.items():
         assert means[axis][0] == pytest.approx(k, rel=0.05)
         assert means[axis][1] == pytest.approx(tau, rel=0.05)
+
+
+def test_simulate_axis_is_the_plant_on_one_axis():
+    t = np.arange(0.0, 3.0, 1.0 / 120.0)
+    u = np.where(t < 1.5, 1.0, 0.0)
+    plant = BlackBoxPlant([AxisModel(0.8, 0.3)] * 3)
+    x = [plant.pose.x] + [plant.step((u[i - 1], 0.0, 0.0), t[i] - t[i - 1]).x for i in range(1, len(t))]
+    np.testing.assert_allclose(simulate_axis(t, u, 0.0, 0.8, 0.3), x, atol=1e-9)
 
 
 def test_world_commands_rotate_body_commands():
@@ -97,12 +117,44 @@ def test_estimate_model_missing_file_and_bag_without_topics(tmp_path, capsys):
     assert 'lacks topic' in capsys.readouterr().err
 
 
-def test_ziegler_nichols_finds_the_stability_limit():
+def p_loop_peak(k, tau, period, delay_samples, kp, seconds=20.0):
+    """Largest |position| in the last quarter of a time-domain run of the discrete P loop:
+    the plant stepped with lag_step under a zero-order hold, the command computed from the
+    position ``delay_samples`` periods old, from an initial error of 1."""
+    p, v = 1.0, 0.0
+    history = [p] * (delay_samples + 1)
+    peaks = []
+    n = int(seconds / period)
+    for i in range(n):
+        u = -kp * history[-1 - delay_samples]
+        v, dp = lag_step(v, u, k, tau, period)
+        p += dp
+        history.append(p)
+        if i > 3 * n // 4:
+            peaks.append(abs(p))
+    return max(peaks)
+
+
+@pytest.mark.parametrize('delay', [1, 3])
+def test_ziegler_nichols_k_max_is_where_the_simulated_loop_starts_to_oscillate(delay):
+    k, tau, period = 0.807, 0.207, 0.01
+    zn = ziegler_nichols(k, tau, period, delay)
+    assert p_loop_peak(k, tau, period, delay, 0.97 * zn.k_max) < 0.5     # decays
+    assert p_loop_peak(k, tau, period, delay, 1.03 * zn.k_max) > 1.0     # grows
+    # The oscillation at K_max has the period 1 / f_o.
+    p, v, hist = 1.0, 0.0, [1.0] * (delay + 1)
+    crossings = []
+    for i in range(int(30.0 / period)):
+        v, dp = lag_step(v, -zn.k_max * hist[-1 - delay], k, tau, period)
+        p += dp
+        if hist[-1] < 0 <= p:
+            crossings.append(i * period)
+        hist.append(p)
+    assert 1.0 / np.mean(np.diff(crossings[-10:])) == pytest.approx(zn.f_o, rel=0.03)
+
+
+def test_ziegler_nichols_rules_of_table_5_2():
     zn = ziegler_nichols(0.807, 0.207)
-    radius = [max(abs(np.linalg.eigvals(closed_loop_matrix(0.807, 0.207, 0.01, 1, kp))))
-              for kp in (zn.k_max * 0.99, zn.k_max * 1.01)]
-    assert radius[0] < 1.0 < radius[1]
-    assert zn.f_o > 0
     rules = zn.rules()
     assert rules['P'][0] == pytest.approx(0.5 * zn.k_max)
     assert rules['PI'][1] == pytest.approx(1.2 * rules['PI'][0] * zn.f_o)
@@ -112,10 +164,22 @@ def test_ziegler_nichols_finds_the_stability_limit():
     assert ziegler_nichols(0.807, 0.207, delay_samples=5).k_max < zn.k_max
 
 
-def test_tune_pid_cli(capsys):
+def test_tune_pid_cli_prints_the_gains_and_judges_the_candidates(capsys):
     assert tune_pid.main(['--robot', 'omni']) == 0
     out = capsys.readouterr().out
-    assert 'K_max' in out and 'thesis final' in out and 'pass' in out
+    robot = load_robot('omni')
+    rows = {line.split('|')[1].strip(): line.split('|') for line in out.splitlines()
+            if line.startswith('| ') and line.split('|')[1].strip() in ('x', 'y', 'theta')}
+    for axis, model in zip(('x', 'y', 'theta'), robot.model):
+        zn = ziegler_nichols(model.k, model.tau_s, 0.01, 1)
+        assert float(rows[axis][4]) == pytest.approx(zn.k_max, abs=0.006)
+        assert float(rows[axis][6]) == pytest.approx(0.5 * zn.k_max, abs=0.006)
+    # Each candidate is judged on each axis; the thesis's final Kp 2 passes Table 5.1.
+    verdicts = {(line.split('|')[1].strip(), line.split('|')[2].strip()): line.split('|')[7].strip()
+                for line in out.splitlines() if line.count('|') == 8 and line.split('|')[2].strip() in
+                ('x', 'y', 'theta')}
+    assert len(verdicts) == 5 * 3
+    assert all(verdicts[('thesis final', axis)] == 'pass' for axis in ('x', 'y', 'theta'))
 
 
 def test_split_by_setpoint_and_step_report(tmp_path, capsys):

@@ -13,8 +13,8 @@ import pytest
 from omni_nav.core.kinematics import Kinematics, erpm_to_rad_s
 from omni_nav.core.robot import load_robot
 from omni_nav.vesc import codec
-from omni_nav.vesc.drive import Endpoint, WheelCommander, WheelOdometry
-from omni_nav.vesc.emulator import PtyVesc, VescModel
+from omni_nav.vesc.drive import Endpoint, WheelCommander, WheelOdometry, wheel_speeds, wheel_states
+from omni_nav.vesc.emulator import EmulatedBus, PtyVesc, VescModel
 from omni_nav.vesc.transport import SerialTransport
 
 
@@ -196,3 +196,35 @@ def test_wheel_odometry_from_telemetry():
         odo.update(erpm_to_rad_s(erpm, robot.motor), 0.01)
     np.testing.assert_allclose(odo.twist_body, (0.4, -0.2, 0.3), atol=1e-12)
     assert odo.pose.theta == pytest.approx(0.3)
+
+
+def test_wheel_states_from_telemetry_and_a_silent_wheel():
+    """ERPM -> rad/s through gear 5 and 7 pole pairs (60 * 5 * 7 / 2 pi = 334.2254 ERPM per wheel
+    rad/s); tachometer counts (6 per electrical revolution) -> wheel angle; each with its sign."""
+    motor = load_robot('omni').motor
+    sign = np.asarray(motor.wheel_sign, dtype=float)
+    erpm_per_rad_s = 60.0 * 5 * 7 / (2 * math.pi)
+    counts_per_rad = 6.0 * erpm_per_rad_s / 60.0
+    values = [codec.Values(rpm=erpm_per_rad_s * (i + 1), tachometer=counts_per_rad * 0.5 * (i + 1))
+              for i in range(3)] + [None]
+    position, velocity = wheel_states(values, motor)
+    np.testing.assert_allclose(velocity[:3], np.array([1.0, 2.0, 3.0]) * sign[:3], rtol=1e-9)
+    np.testing.assert_allclose(position[:3], np.array([0.5, 1.0, 1.5]) * sign[:3], rtol=1e-9)
+    assert math.isnan(position[3]) and math.isnan(velocity[3])
+
+
+def test_emulated_bus_wheels_follow_their_rpm_commands(tmp_path):
+    clock = Clock()
+    robot = load_robot('mecanum')
+    bus = EmulatedBus(robot, str(tmp_path), 'ports', clock=clock)
+    try:
+        assert sorted(os.listdir(str(tmp_path))) == ['vesc0', 'vesc1', 'vesc2', 'vesc3']
+        for i, model in enumerate(bus.models):
+            model.handle(codec.set_rpm(1000.0 * (i + 1)))
+        clock.t += 0.5                        # 10 motor time constants
+        np.testing.assert_allclose(bus.wheel_speeds(), wheel_speeds([1000.0, 2000.0, 3000.0, 4000.0],
+                                                                    robot.motor), rtol=1e-4)
+    finally:
+        bus.close()
+    with pytest.raises(ValueError):
+        EmulatedBus(robot, str(tmp_path), 'usb')

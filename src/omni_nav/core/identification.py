@@ -8,11 +8,12 @@ the model is simulated with the recorded, piecewise-constant command from
 the recorded initial position at rest, and k, tau minimise the position
 error.  One row per segment and the mean per axis, as Tables 4.3-4.4.
 """
-import math
 from dataclasses import dataclass
 
 import numpy as np
 from scipy.optimize import least_squares
+
+from omni_nav.core.first_order import lag_step
 
 AXES = ('x', 'y', 'theta')
 
@@ -40,11 +41,8 @@ def simulate_axis(t, u, p0, k, tau):
     p[0] = p0
     v = 0.0
     for i in range(1, len(t)):
-        dt = t[i] - t[i - 1]
-        target = k * u[i - 1]
-        decay = math.exp(-dt / tau)
-        p[i] = p[i - 1] + target * dt + (v - target) * tau * (1.0 - decay)
-        v = target + (v - target) * decay
+        v, dx = lag_step(v, u[i - 1], k, tau, t[i] - t[i - 1])
+        p[i] = p[i - 1] + dx
     return p
 
 

@@ -25,7 +25,7 @@ from omni_nav.core.footprint import ConfigurationSpace
 from omni_nav.core.local_costmap import LocalCostmapParams
 from omni_nav.core.planner import GlobalPlanner, PlannerParams, PlanningError, path_length
 from omni_nav.core.position_controller import REACHED, PositionController
-from omni_nav.core.spatial_horizon import HorizonParams, SpatialHorizon
+from omni_nav.core.spatial_horizon import TIME_EPS, HorizonParams, SpatialHorizon
 from omni_nav.core.vfh import CLEAR, DETOUR, STUCK, LineOfSight, VfhFilter, VfhParams
 from omni_nav.core.vfh import preset as vfh_preset
 
@@ -178,7 +178,7 @@ class Subgoals:
         subgoal = self.horizon.update(pose, now, self.line_of_sight(grid, pose[2]))
         blocked = self.params.replan_on_blocked and (self.horizon.path_blocked or
                                                      vfh_status in (DETOUR, STUCK))
-        reason = self.horizon.replan_reason(pose, now, blocked) if now >= self.retry_at else None
+        reason = self.horizon.replan_reason(pose, now, blocked) if now >= self.retry_at - TIME_EPS else None
         return SubgoalStep(subgoal, reason)
 
     def replanned(self, plan, reason, pose, now):

@@ -23,6 +23,7 @@ import numpy as np
 
 from omni_nav.core.geometry import Pose2D, angle_diff
 
+TIME_EPS = 1e-6          # [s]
 CONTINUOUS = 'continuous'
 STEPWISE = 'stepwise'
 ORIENTATIONS = ('goal', 'tangent')
@@ -203,13 +204,15 @@ class SpatialHorizon:
         ``blocked``: the obstacle filter could not head for the subgoal.
         """
         p = self.params
-        if blocked and now - self.path_time >= p.blocked_replan_period_s:
+        # Periods are compared with TIME_EPS to spare: the clock's ticks are floats (a ROS clock
+        # in whole nanoseconds), and k ticks of 0.1 s must count as k * 0.1 s on every host.
+        if blocked and now - self.path_time >= p.blocked_replan_period_s - TIME_EPS:
             return 'blocked'
         if self.deviation(pose) > p.max_path_deviation_m:
             return 'off_path'
-        if now - self.progress_time > p.progress_timeout_s:
+        if now - self.progress_time > p.progress_timeout_s + TIME_EPS:
             return 'no_progress'
-        if p.replan_period_s > 0 and now - self.path_time >= p.replan_period_s:
+        if p.replan_period_s > 0 and now - self.path_time >= p.replan_period_s - TIME_EPS:
             return 'periodic'
         return None
 

@@ -13,6 +13,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from omni_nav.core.first_order import lag_zoh_matrices
+
 
 @dataclass(frozen=True)
 class ZieglerNichols:
@@ -36,10 +38,7 @@ class ZieglerNichols:
 
 def closed_loop_matrix(k, tau, period, delay_samples, kp):
     """State matrix of the P loop: ZOH plant (position, velocity) plus a delay line."""
-    a = math.exp(-period / tau)
-    # x = [p, v]; v' = (k u - v) / tau; p' = v.
-    A = np.array([[1.0, tau * (1.0 - a)], [0.0, a]])
-    B = np.array([k * (period - tau * (1.0 - a)), k * (1.0 - a)])
+    A, B = lag_zoh_matrices(k, tau, period)
     n = 2 + delay_samples
     M = np.zeros((n, n))
     M[:2, :2] = A

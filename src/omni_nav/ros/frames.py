@@ -1,4 +1,6 @@
 """tf2 helpers shared by the navigation nodes: poses into the fixed frame."""
+import time
+
 import rospy
 import tf2_geometry_msgs  # noqa: F401  (registers PoseStamped with tf2)
 import tf2_ros
@@ -31,11 +33,19 @@ class FrameTransformer:
             raise FrameError('no transform from %r to %r: %s' % (frame, self.fixed_frame, err)) from None
         return conv.pose2d_from_msg(moved)[1]
 
-    def lookup_pose(self, child, stamp=None, timeout_s=0.1):
-        """Pose2D of frame ``child`` in the fixed frame (latest when stamp is None)."""
+    def lookup_pose(self, child, stamp=None, timeout_s=0.1, wall_grace_s=0.05):
+        """Pose2D of frame ``child`` in the fixed frame (latest when stamp is None).
+
+        A transform that is on its way (the tf message of a scan's stamp, still in the
+        listener's queue) is first waited for in wall time: a simulator in lockstep holds
+        the ROS clock, and tf2's own wait sleeps in ROS time.
+        """
+        when = stamp or rospy.Time(0)
+        end = time.monotonic() + wall_grace_s
+        while not self.buffer.can_transform(self.fixed_frame, child, when) and time.monotonic() < end:
+            time.sleep(0.001)
         try:
-            tf = self.buffer.lookup_transform(self.fixed_frame, child, stamp or rospy.Time(0),
-                                              rospy.Duration(timeout_s))
+            tf = self.buffer.lookup_transform(self.fixed_frame, child, when, rospy.Duration(timeout_s))
         except (tf2_ros.LookupException, tf2_ros.ConnectivityException,
                 tf2_ros.ExtrapolationException, tf2_ros.TransformException) as err:
             raise FrameError('no transform from %r to %r: %s' % (child, self.fixed_frame, err)) from None

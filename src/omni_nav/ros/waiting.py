@@ -1,4 +1,5 @@
 """Waiting on conditions in ROS time (sim time or wall time alike)."""
+import math
 import time
 
 import rospy
@@ -22,3 +23,10 @@ def wait_for_clock(timeout_s=20.0):
     while rospy.get_time() == 0.0 and time.monotonic() < end:
         time.sleep(0.01)
     return rospy.get_time() > 0.0
+
+
+def sleep_to_multiple(period_s):
+    """Sleep (ROS time) to the next multiple of ``period_s``: a loop that calls this ticks at
+    k * period, in phase with the simulator's and the headless runner's clocks."""
+    now = rospy.get_time()
+    rospy.sleep((math.floor(now / period_s + 1e-9) + 1) * period_s - now)

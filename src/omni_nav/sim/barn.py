@@ -46,8 +46,10 @@ class BarnCase:
 
 
 def barn_dir():
-    """The shared BARN data folder (../shared/benchmarks/barn from the repo)."""
-    here = os.path.dirname(os.path.abspath(__file__))
+    """The BARN data folder: $OMNI_NAV_BARN_DIR, else ../shared/benchmarks/barn beside the repository."""
+    if os.environ.get('OMNI_NAV_BARN_DIR'):
+        return os.environ['OMNI_NAV_BARN_DIR']
+    here = os.path.dirname(os.path.realpath(__file__))
     return os.path.normpath(os.path.join(here, '..', '..', '..', '..', 'shared', 'benchmarks', 'barn'))
 
 

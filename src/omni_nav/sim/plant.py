@@ -10,19 +10,8 @@ import math
 
 import numpy as np
 
+from omni_nav.core.first_order import lag_step
 from omni_nav.core.geometry import Pose2D, body_to_world, integrate_twist, wrap_angle
-
-
-def lag_step(v0, u, k, tau, dt):
-    """Exact zero-order-hold step of tau v' = k u - v.
-
-    Returns (velocity after dt, displacement during dt).
-    """
-    target = k * u
-    decay = math.exp(-dt / tau)
-    v1 = target + (v0 - target) * decay
-    dx = target * dt + (v0 - target) * tau * (1.0 - decay)
-    return v1, dx
 
 
 class BlackBoxPlant:

@@ -43,6 +43,7 @@ class Scenario:
     faults: Faults = field(default_factory=Faults)
     seed: int = 0
     stop_on_collision: bool = False
+    goal_time_s: float = 0.0           # nav: the goal is given then (sensors, costmap, controller run from 0)
 
     def controller_params(self):
         """Scenario parameters, or the robot's gains with thesis defaults."""
@@ -129,10 +130,12 @@ class _Host:
     def on_nav_tick(self, now):
         if self.stack is None or self.pose is None or now - self.pose_time > self.nav.pose_timeout_s:
             return
-        if not self.goal_sent:
+        if not self.goal_sent:            # as spatial_horizon: plan on a tick, follow from that tick
+            if now < self.s.goal_time_s:
+                return
             self.goal_sent = True
-            self.stack.set_goal(self.goal, self.pose, now)
-            return
+            if not self.stack.set_goal(self.goal, self.pose, now):
+                return
         self.stack.nav_tick(self.pose, now)
 
     def on_control_tick(self, now, dt):
@@ -165,13 +168,17 @@ def run_scenario(scenario):
     periods = {'mocap': 1.0 / MOCAP_RATE_HZ, 'control': 1.0 / CONTROL_RATE_HZ, 'nav': 1.0 / NAV_RATE_HZ}
     if spec is not None:
         periods['scan'] = 1.0 / spec.rate_hz
-    # (time, priority, name, tick): sensors before consumers at equal times.
-    priority = {'mocap': 0, 'scan': 1, 'nav': 2, 'control': 3}
+    # (time, priority, name, tick); tick k of each stream at k * period, as the ROS simulator's
+    # sensors and the nodes' ticks.  At equal times the sensors come first, and the controller
+    # ticks before the horizon: in the ROS graph a set-point made at a tick reaches the
+    # controller (which ticks at that instant too) for its next tick.
+    priority = {'mocap': 0, 'scan': 1, 'control': 2, 'nav': 3}
     events = [(0.0, priority[name], name, 0) for name in periods]
     heapq.heapify(events)
     cmd = np.zeros(3)
     t = 0.0
-    end = scenario.timeout_s
+    t_goal = scenario.goal_time_s
+    end = t_goal + scenario.timeout_s
     ts, poses, cmds, wp_times = [], [], [], []
     reached_at = None
     last_index = 0
@@ -193,7 +200,7 @@ def run_scenario(scenario):
             cmds.append(cmd.copy())
             if scenario.success_radius_m is not None and reached_at is None and \
                     math.dist(sim.pose[:2], host.goal[:2]) <= scenario.success_radius_m:
-                reached_at = t
+                reached_at = t - t_goal
                 end = min(end, t + scenario.settle_after_s)
         elif name == 'scan':
             ranges = sim.scan()
@@ -214,7 +221,7 @@ def run_scenario(scenario):
                 wp_times.append(t)
                 last_index = out.waypoint_index
             if scenario.success_radius_m is None and reached_at is None and host.at_goal(out):
-                reached_at = t
+                reached_at = t - t_goal
                 wp_times.append(t)
                 end = min(end, t + scenario.settle_after_s)
     return RunResult(np.array(ts), np.array(poses), np.array(cmds), reached_at is not None,

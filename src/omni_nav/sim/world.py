@@ -158,10 +158,18 @@ def world_clearance(world, footprint, pose):
 
 
 def load_world(path, sim_resolution=None):
-    """Load a world YAML: ``map`` (map_server YAML, relative path), ``obstacles``."""
+    """Load a world YAML: ``map`` (map_server YAML, relative path) and ``obstacles``;
+    or ``barn: INDEX`` for a BARN world (:func:`omni_nav.sim.barn.load_barn`, data folder
+    ``barn_dir`` in the file or the default of :func:`omni_nav.sim.barn.barn_dir`)."""
     spec = read_yaml(path, 'world file', WorldError) or {}
+    if 'barn' in spec:
+        from omni_nav.sim.barn import load_barn      # barn builds on World: imported here, not above
+        try:
+            return load_barn(int(spec['barn']), spec.get('barn_dir')).world
+        except (OSError, ValueError) as err:
+            raise WorldError('world file %s: BARN world %r: %s' % (path, spec['barn'], err)) from None
     if 'map' not in spec:
-        raise WorldError('world file %s lacks key: map' % path)
+        raise WorldError('world file %s lacks key: map (or barn)' % path)
     map_path = os.path.join(os.path.dirname(os.path.abspath(path)), spec['map'])
     try:
         static_map, _ = load_map_yaml(map_path)

@@ -77,6 +77,9 @@ def frame(payload):
     return head + bytes(payload) + struct.pack('>H', crc16(payload)) + b'\x03'
 
 
+_WAIT, _SKIP, _FRAME = 'wait', 'skip', 'frame'     # FrameDecoder._next actions
+
+
 class FrameDecoder:
     """Streaming decoder: feed bytes, get complete payloads (firmware rules).
 
@@ -96,39 +99,41 @@ class FrameDecoder:
         self.buffer += data
         out = []
         while True:
-            status = self._try_decode()
-            if status is None:
+            action, payload = self._next()
+            if action == _WAIT:
                 return out
-            if status is False:
+            if action == _SKIP:
                 del self.buffer[0]
                 self.dropped += 1
             else:
-                out.append(status)
+                out.append(payload)
 
-    def _try_decode(self):
+    def _next(self):
+        """(_WAIT, None): need more bytes; (_SKIP, None): no frame starts at byte 0;
+        (_FRAME, payload): a frame was taken off the buffer."""
         buf = self.buffer
         if not buf:
-            return None
+            return _WAIT, None
         start = buf[0]
         if start not in (2, 3, 4):
-            return False
+            return _SKIP, None
         n_len = start - 1
         if len(buf) < 1 + n_len:
-            return None
+            return _WAIT, None
         length = int.from_bytes(buf[1:1 + n_len], 'big')
         if length == 0 or length > self.max_payload or (start == 3 and length < 255) \
                 or (start == 4 and length < 65536):
-            return False
+            return _SKIP, None
         total = 1 + n_len + length + 3
         if len(buf) < total:
-            return None
+            return _WAIT, None
         payload = bytes(buf[1 + n_len:1 + n_len + length])
         crc = int.from_bytes(buf[1 + n_len + length:total - 1], 'big')
         if buf[total - 1] != 3 or crc != crc16(payload):
-            return False
+            return _SKIP, None
         del buf[:total]
         self.frames += 1
-        return payload
+        return _FRAME, payload
 
 
 def _i32(value, scale=1.0):

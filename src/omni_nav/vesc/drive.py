@@ -16,7 +16,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from omni_nav.core.geometry import Pose2D, integrate_twist
-from omni_nav.core.kinematics import Kinematics, limit_wheel_speeds, rad_s_to_erpm
+from omni_nav.core.kinematics import Kinematics, erpm_to_rad_s, limit_wheel_speeds, rad_s_to_erpm
 from omni_nav.vesc import codec
 
 
@@ -112,3 +112,20 @@ class WheelOdometry:
         self.twist_body = self.kinematics.body_twist(wheel_rad_s)
         self.pose = integrate_twist(self.pose, self.twist_body, dt)
         return self.pose
+
+
+TACH_COUNTS_PER_ERPM_REV = 6.0      # the VESC tachometer counts 6 steps per electrical revolution
+
+
+def wheel_speeds(erpm, motor):
+    """Wheel speeds [rad/s] from motor ERPM: the gear and pole pairs, and each wheel's sign."""
+    return erpm_to_rad_s(np.asarray(erpm, dtype=float), motor) * np.asarray(motor.wheel_sign, dtype=float)
+
+
+def wheel_states(values, motor):
+    """(position [rad], velocity [rad/s]) of each wheel from its VESC telemetry (codec.Values,
+    or None for a wheel that did not answer: nan)."""
+    erpm = np.array([v.rpm if v is not None else np.nan for v in values], dtype=float)
+    tach = np.array([v.tachometer if v is not None else np.nan for v in values], dtype=float)
+    counts_per_rad = TACH_COUNTS_PER_ERPM_REV * motor.erpm_per_rad_s / 60.0
+    return tach / counts_per_rad * np.asarray(motor.wheel_sign, dtype=float), wheel_speeds(erpm, motor)

@@ -10,7 +10,6 @@ one); FORWARD_CAN runs the inner payload on the
 peer with that controller id, whose reply comes back unchanged.
 Time is read from an injected clock, so tests drive it.
 """
-import math
 import os
 import select
 import struct
@@ -18,7 +17,9 @@ import threading
 import time
 import tty
 
+from omni_nav.core.first_order import lag_step
 from omni_nav.vesc import codec
+from omni_nav.vesc.drive import wheel_speeds
 
 
 class VescModel:
@@ -62,11 +63,8 @@ class VescModel:
             target, tau = 0.0, self.brake_tau_s
         else:
             target, tau = 0.0, self.coast_tau_s
-        decay = math.exp(-dt / tau)
-        start = self.erpm
-        self.erpm = target + (start - target) * decay
-        # Exact integral of the first-order response over dt.
-        revs = target * dt + (start - target) * tau * (1.0 - decay)
+        # The motor speed follows a first-order lag; revs is its exact integral over dt.
+        self.erpm, revs = lag_step(self.erpm, target, 1.0, tau, dt)
         self.tach += revs / 10.0              # erpm * dt / 60 * 6
         self.tach_abs += abs(revs) / 10.0
 
@@ -200,3 +198,37 @@ class PtyVesc:
                         os.write(master, codec.frame(reply))
                     except OSError:
                         return
+
+
+class EmulatedBus:
+    """One robot's emulated VESCs on ptys (``can``: vesc0 with CAN ids 1-3 behind it;
+    ``ports``: one pty per wheel), and the wheel speeds their motors turn at."""
+
+    def __init__(self, robot, folder, layout='can', clock=time.monotonic):
+        if layout not in ('can', 'ports'):
+            raise ValueError('VESC layout must be can or ports, got %r' % layout)
+        os.makedirs(folder, exist_ok=True)
+        self.motor = robot.motor
+        self.models = [VescModel(controller_id=i, clock=clock, min_erpm=robot.motor.min_erpm,
+                                 kv=robot.motor.kv, pole_pairs=robot.motor.poles // 2)
+                       for i in range(len(robot.wheels))]
+        if layout == 'can':
+            for model in self.models[1:]:
+                self.models[0].peers[model.controller_id] = model
+            self.ptys = [PtyVesc(self.models[0], os.path.join(folder, 'vesc0'))]
+        else:
+            self.ptys = [PtyVesc(m, os.path.join(folder, 'vesc%d' % i)) for i, m in enumerate(self.models)]
+        self.layout = layout
+
+    def wheel_speeds(self):
+        """Wheel speeds [rad/s] from the emulated motors, advanced to the clock's now."""
+        erpm = []
+        for i, model in enumerate(self.models):
+            with self.ptys[0 if self.layout == 'can' else i].lock:
+                model.advance()
+                erpm.append(model.erpm)
+        return wheel_speeds(erpm, self.motor)
+
+    def close(self):
+        for pty in self.ptys:
+            pty.close()

@@ -31,7 +31,8 @@ class SerialTransport:
         self.write_lock = threading.Lock()
         self.request_lock = threading.Lock()
         self.pending = None                 # (reply id, queue) of the request in flight
-        self.serial = None
+        self.serial = None                  # opened and closed by the reader thread only
+        self.write_error = None             # a failed write, for the reader thread to act on
         self.decoder = codec.FrameDecoder()
         self.running = False
         self.thread = None
@@ -59,8 +60,9 @@ class SerialTransport:
             self.on_state(self.port, connected, reason)
 
     def _drop(self, err):
+        """Close the port (reader thread, or after it stopped) and report why."""
         with self.write_lock:
-            ser, self.serial = self.serial, None
+            ser, self.serial, self.write_error = self.serial, None, None
         if ser is not None:
             try:
                 ser.close()
@@ -88,9 +90,12 @@ class SerialTransport:
                 self.reconnects += 1
                 backoff = 0.05
                 self._set_state(True, 'opened')
+            if self.write_error is not None:
+                self._drop(self.write_error)
+                continue
             try:
                 data = self.serial.read(max(1, self.serial.in_waiting))
-            except (OSError, serial.SerialException, TypeError, AttributeError) as err:
+            except (OSError, serial.SerialException) as err:
                 self._drop(err)
                 continue
             if data:
@@ -105,19 +110,22 @@ class SerialTransport:
             self.on_payload(self.port, payload)
 
     def send(self, payload):
-        """Write one framed payload; False (never an exception) when it cannot."""
+        """Write one framed payload; False (never an exception) when it cannot.
+
+        A failed write is left to the reader thread, which closes and reopens the
+        port: only that thread ever closes it, so no read runs on a closed port.
+        """
         data = codec.frame(payload)
         with self.write_lock:
             ser = self.serial
-            if ser is None:
+            if ser is None or self.write_error is not None:
                 return False
             try:
                 ser.write(data)
                 return True
             except (OSError, serial.SerialException) as err:
-                failed = err
-        self._drop(failed)
-        return False
+                self.write_error = err
+                return False
 
     def request(self, payload, reply_id, timeout_s=0.1):
         """Send and wait for the reply whose first byte is ``reply_id``; None on time-out.

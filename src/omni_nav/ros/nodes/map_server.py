@@ -2,7 +2,7 @@
 
 | parameter / arg | default | meaning |
 |---|---|---|
-| first argument or ~map_file | (required) | map_server YAML; a world YAML is accepted too (its ``map``) |
+| first argument or ~map_file | (required) | map_server YAML; a world YAML is accepted too (its static map) |
 | ~frame_id | map | frame of the published map |
 
 Publishes latched ``map`` (OccupancyGrid) and ``map_metadata``; serves
@@ -18,21 +18,29 @@ from nav_msgs.srv import GetMap, GetMapResponse
 
 from omni_nav.core.grid_map import MapLoadError, load_map_yaml, read_yaml
 from omni_nav.ros import conversions as conv
+from omni_nav.sim.world import WorldError, load_world
 
 
-def resolve_map_file(path):
-    """A world YAML names its map; a map YAML is returned as it is."""
+def load_static_map(path):
+    """(GridMap, description) of a map YAML, or of a world YAML's static map (its ``map`` or BARN world)."""
     spec = read_yaml(path)
+    if isinstance(spec, dict) and 'barn' in spec:
+        try:
+            world = load_world(path)
+        except WorldError as err:
+            raise MapLoadError(str(err)) from None
+        return world.static_map, '%s (static map)' % world.name
     if isinstance(spec, dict) and 'map' in spec and 'image' not in spec:
-        return os.path.join(os.path.dirname(os.path.abspath(path)), spec['map'])
-    return path
+        path = os.path.join(os.path.dirname(os.path.abspath(path)), spec['map'])
+    grid, meta = load_map_yaml(path)
+    return grid, '%s (%s mode)' % (meta['image_path'], meta['mode'])
 
 
 class MapServerNode:
     """Loads once, publishes latched, answers static_map."""
 
     def __init__(self, path):
-        grid, meta = load_map_yaml(resolve_map_file(path))
+        grid, description = load_static_map(path)
         frame_id = rospy.get_param('~frame_id', 'map')
         stamp = rospy.Time.now()
         self.response = GetMapResponse(map=conv.occupancy_grid_msg(grid, frame_id, stamp))
@@ -40,8 +48,8 @@ class MapServerNode:
             self.response.map.info)
         rospy.Publisher('map', OccupancyGrid, queue_size=1, latch=True).publish(self.response.map)
         rospy.Service('static_map', GetMap, lambda _req: self.response)
-        rospy.loginfo('map_server: %s, %d x %d cells at %.3f m (%s mode)', meta['image_path'],
-                      grid.width, grid.height, grid.resolution, meta['mode'])
+        rospy.loginfo('map_server: %s, %d x %d cells at %.3f m', description, grid.width, grid.height,
+                      grid.resolution)
 
 
 def main():

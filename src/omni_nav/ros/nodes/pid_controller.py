@@ -1,6 +1,6 @@
 """pid_controller node: the position controller of thesis chapter 5.
 
-A 100 Hz timer, independent of the pose callback (section 5.1.2), runs the
+A 100 Hz loop, independent of the pose callback (section 5.1.2), runs the
 three PIDs on the newest pose and publishes the body-frame ``cmd_vel``.
 No pose for ``~pose_timeout`` (50 ms) -> zero velocity until poses return.
 
@@ -40,6 +40,7 @@ from omni_nav.core.position_controller import MOVING, ControllerParams, Position
 from omni_nav.core.robot import load_robot
 from omni_nav.ros import conversions as conv
 from omni_nav.ros.params import get_float, run_node
+from omni_nav.ros.waiting import sleep_to_multiple
 
 STALE = 'stale_pose'
 AXES = ('x', 'y', 'theta')
@@ -106,8 +107,24 @@ class PidControllerNode:
         if rospy.get_param('~clicked_point_waypoints', True):
             rospy.Subscriber('/clicked_point', PointStamped, self.on_clicked_point, queue_size=10)
         self.publish_status(self.controller.status)
-        self.timer = rospy.Timer(rospy.Duration(1.0 / rate), self.on_timer)
+        self.period = 1.0 / rate
+        threading.Thread(target=self.control_loop, name='control_loop', daemon=True).start()
         rospy.Timer(rospy.Duration(0.2), self.on_trajectory_timer)
+
+    def control_loop(self):
+        """The control timer of section 5.1.2, ticking at multiples of the period (ROS time), in
+        phase with the simulator's clock and the headless runner."""
+        while not rospy.is_shutdown():
+            try:
+                sleep_to_multiple(self.period)
+                self.on_timer(None)
+            except rospy.ROSTimeMovedBackwardsException:
+                self.last_tick = None                   # the simulation restarted
+            except rospy.ROSInterruptException:
+                return
+            except rospy.ROSException:
+                if not rospy.is_shutdown():              # publishers close during shutdown
+                    raise
 
     def on_reconfigure(self, config, _level):
         try:

@@ -23,10 +23,19 @@ checked against the world; collisions are published and logged.  With
 | ~pose_outages | [] | [[start_s, duration_s], ...] without mocap |
 | ~latency | 0.0 | delay of pose and scan [s] |
 | ~cmd_timeout | 0.5 | no cmd_vel for this long [s] -> the plant is commanded zero |
+| ~lockstep | false | sim time only: the clock waits for the stack's answers (sim.lockstep) |
+| ~lockstep_timeout | 0.5 | the longest the clock waits for one answer [s, wall time] |
+| ~control_rate, ~nav_rate | 100.0, 10.0 | lockstep: pid_controller's and spatial_horizon's rates [Hz] |
 | ~frame_id, ~base_frame, ~laser_frame | map, base_link, laser | frames |
 | ~hardware | none | none: cmd_vel drives the black-box plant; emulated: four emulated VESCs on ptys |
 | ~vesc_dir | /tmp/omni_nav_vesc | emulated: where the pty links vesc0 ... vesc3 appear |
 | ~vesc_layout | can | emulated: can (vesc0 + CAN ids 1-3 behind it) or ports (one pty per wheel) |
+
+With ``~lockstep`` the clock waits (bounded in wall time) for ``cmd_vel`` at
+every multiple of the control period and ``subgoal`` at every multiple of
+the horizon's (both nodes tick there; the horizon from the goal on
+``move_base/goal`` to its result), for ``local_costmap`` after each scan and
+for one ``setpoint`` per ``subgoal``.
 
 With ``~hardware: emulated`` the real vesc_driver node talks to the
 emulated controllers and the robot moves from their wheel speeds through
@@ -38,7 +47,6 @@ Topics: subscribes ``cmd_vel`` (Twist), ``initialpose``
 ``~collision`` (std_msgs/Bool, latched), ``~world_map`` (OccupancyGrid of
 everything the lidar can see, latched), tf, and ``/clock`` in sim time.
 """
-import os
 import threading
 import time
 
@@ -48,55 +56,21 @@ import tf2_ros
 from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped, Twist
 from nav_msgs.msg import OccupancyGrid, Odometry
 from rosgraph_msgs.msg import Clock
+from rospy import AnyMsg
 from sensor_msgs.msg import LaserScan
 from std_msgs.msg import Bool
 
-from omni_nav.core.kinematics import Kinematics, erpm_to_rad_s
+from omni_nav.core.kinematics import Kinematics
 from omni_nav.core.robot import load_robot
 from omni_nav.ros import conversions as conv
 from omni_nav.ros.params import ParamError, get_float, get_floats, run_node
 from omni_nav.sim.faults import DelayLine, Faults
 from omni_nav.sim.lidar import LidarSpec
+from omni_nav.sim.lockstep import Gate, is_instant
 from omni_nav.sim.plant import KinematicPlant
 from omni_nav.sim.simulation import Simulation
 from omni_nav.sim.world import load_world
-from omni_nav.vesc.emulator import PtyVesc, VescModel
-
-
-class EmulatedBus:
-    """Four emulated VESCs on ptys; the wheel speeds they turn at."""
-
-    def __init__(self, robot, folder, layout, clock):
-        if layout not in ('can', 'ports'):
-            raise ParamError('~vesc_layout must be can or ports, got %r' % layout)
-        os.makedirs(folder, exist_ok=True)
-        self.motor = robot.motor
-        self.models = [VescModel(controller_id=i, clock=clock, min_erpm=robot.motor.min_erpm,
-                                 kv=robot.motor.kv, pole_pairs=robot.motor.poles // 2)
-                       for i in range(len(robot.wheels))]
-        if layout == 'can':
-            for model in self.models[1:]:
-                self.models[0].peers[model.controller_id] = model
-            self.ptys = [PtyVesc(self.models[0], os.path.join(folder, 'vesc0'))]
-        else:
-            self.ptys = [PtyVesc(m, os.path.join(folder, 'vesc%d' % i)) for i, m in enumerate(self.models)]
-        self.lock = self.ptys[0].lock if layout == 'can' else None
-        rospy.loginfo('simulator: emulated VESCs at %s (%s layout)', ', '.join(p.path for p in self.ptys),
-                      layout)
-
-    def wheel_speeds(self):
-        """Wheel rad/s from the emulated motors (ERPM / ERPM per rad/s, with the wheel signs)."""
-        erpm = []
-        for i, model in enumerate(self.models):
-            lock = self.ptys[0 if self.lock is not None else i].lock
-            with lock:
-                model.advance()
-                erpm.append(model.erpm)
-        return erpm_to_rad_s(np.array(erpm), self.motor) * np.asarray(self.motor.wheel_sign, dtype=float)
-
-    def close(self):
-        for pty in self.ptys:
-            pty.close()
+from omni_nav.vesc.emulator import EmulatedBus
 
 
 def faults_from_params():
@@ -141,8 +115,13 @@ class SimulatorNode:
         self.sim_now = 0.0
         plant = None
         if self.hardware == 'emulated':
-            self.bus = EmulatedBus(robot, rospy.get_param('~vesc_dir', '/tmp/omni_nav_vesc'),
-                                   rospy.get_param('~vesc_layout', 'can'), clock=lambda: self.sim_now)
+            try:
+                self.bus = EmulatedBus(robot, rospy.get_param('~vesc_dir', '/tmp/omni_nav_vesc'),
+                                       rospy.get_param('~vesc_layout', 'can'), clock=lambda: self.sim_now)
+            except ValueError as err:
+                raise ParamError('~vesc_layout: %s' % err) from None
+            rospy.loginfo('simulator: emulated VESCs at %s (%s layout)',
+                          ', '.join(p.path for p in self.bus.ptys), self.bus.layout)
             plant = KinematicPlant(Kinematics(robot), start)
         self.sim = Simulation(robot, start, world, self.lidar_spec, faults,
                               seed=int(rospy.get_param('~seed', 0)), plant=plant)
@@ -165,6 +144,20 @@ class SimulatorNode:
         if world is not None:
             rospy.Publisher('~world_map', OccupancyGrid, queue_size=1, latch=True).publish(
                 conv.occupancy_grid_msg(world.truth, self.frame_id, rospy.Time(0)))
+        self.answered = threading.Condition()
+        self.gates = {}
+        if self.sim_time and rospy.get_param('~lockstep', False):
+            self.lockstep_timeout = get_float('lockstep_timeout', 0.5, minimum=0.01)
+            self.gates = {'cmd_vel': Gate('cmd_vel', 1.0 / get_float('control_rate', 100.0, minimum=1.0)),
+                          'local_costmap': Gate('local_costmap', self.scan_period),
+                          'subgoal': Gate('subgoal', 1.0 / get_float('nav_rate', 10.0, minimum=1.0)),
+                          'setpoint': Gate('setpoint', 1.0 / get_float('nav_rate', 10.0, minimum=1.0))}
+            rospy.Subscriber('local_costmap', AnyMsg, lambda _m: self.note('local_costmap'), queue_size=5)
+            # vfh publishes the speed limit right after each set-point: its last answer to a subgoal.
+            rospy.Subscriber('vfh/speed_limit', AnyMsg, lambda _m: self.note('setpoint'), queue_size=5)
+            rospy.Subscriber('subgoal', AnyMsg, self.on_subgoal, queue_size=5)
+            rospy.Subscriber('move_base/goal', AnyMsg, lambda _m: self.engage_subgoals(True), queue_size=5)
+            rospy.Subscriber('move_base/result', AnyMsg, lambda _m: self.engage_subgoals(False), queue_size=5)
         if self.hardware == 'none':
             rospy.Subscriber('cmd_vel', Twist, self.on_cmd_vel, queue_size=10)
         else:
@@ -177,12 +170,43 @@ class SimulatorNode:
         self.thread.start()
 
     def on_cmd_vel(self, msg):
+        self.note('cmd_vel')
         if not conv.twist_is_finite(msg):
             rospy.logwarn_throttle(1.0, 'simulator: ignoring non-finite cmd_vel')
             return
         with self.lock:
             self.cmd = np.array(conv.twist_from_msg(msg))
             self.cmd_elapsed = 0.0
+
+    # -- lockstep (sim.lockstep) ---------------------------------------------
+    def note(self, name):
+        if name in self.gates:
+            with self.answered:
+                self.gates[name].note(self.sim_now)
+                self.answered.notify_all()
+
+    def engage_subgoals(self, engaged):
+        """A goal accepted: spatial_horizon owes a subgoal every period until its result."""
+        with self.answered:
+            self.gates['subgoal'].engage(engaged)
+            self.answered.notify_all()
+
+    def on_subgoal(self, _msg):
+        with self.answered:
+            self.gates['subgoal'].note(self.sim_now)
+            self.gates['setpoint'].requested(self.sim_now)
+            self.answered.notify_all()
+
+    def hold_clock(self):
+        """Wait (wall time, bounded) until every gate holding the clock has its answer."""
+        with self.answered:
+            for gate in self.gates.values():
+                if not self.answered.wait_for(lambda: gate.answered or rospy.is_shutdown(),
+                                              self.lockstep_timeout):
+                    gate.give_up()
+                    rospy.logwarn_throttle(5.0, 'simulator: lockstep: no %s within %.2f s (wall); '
+                                           'clock released (%d times)' % (gate.name, self.lockstep_timeout,
+                                                                          gate.timeouts))
 
     def on_initial_pose(self, msg):
         pose = conv.pose2d_from_pose(msg.pose.pose)
@@ -219,20 +243,38 @@ class SimulatorNode:
             sim_s = step * self.step_s
             now = t0 + sim_s
             self.sim_now = now
-            if self.sim_time:
-                self.clock_pub.publish(Clock(clock=rospy.Time.from_sec(now)))
+            # Sensors first, then the clock: a node that ticks at this instant sees this
+            # instant's pose and scan, as in the headless runner.
             if step % self.substeps == 0:
                 self.sample_pose(now)
             if sim_s >= next_scan:
                 next_scan += self.scan_period
                 ranges = self.sim.scan()
                 if ranges is not None:
-                    self.delay.push(now, ('scan', ranges))
+                    self.delay.push(now, ('scan', (ranges, self.sim.pose)))
             for captured, (kind, item) in self.delay.pop_ready(now):
+                if kind == 'scan' and self.gates:
+                    with self.answered:
+                        self.gates['local_costmap'].triggered(now)
                 self.publish(kind, item, rospy.Time.from_sec(captured))
+            if self.gates:
+                self.hold_clock()                  # the costmap of this scan, before the nodes tick
+                self.expect_ticks(sim_s, now)      # before the clock that triggers them goes out
+            if self.sim_time:
+                self.clock_pub.publish(Clock(clock=rospy.Time.from_sec(now)))
+            if self.gates:
+                self.hold_clock()
             wait = wall0 + sim_s / (self.rate_factor if self.sim_time else 1.0) - time.monotonic()
             if wait > 0:
                 time.sleep(wait)
+
+    def expect_ticks(self, sim_s, now):
+        """Lockstep: pid_controller and spatial_horizon tick at multiples of their periods."""
+        with self.answered:
+            for name in ('cmd_vel', 'subgoal'):
+                gate = self.gates.get(name)
+                if gate is not None and is_instant(sim_s, gate.period_s, self.step_s):
+                    gate.triggered(now)
 
     def sample_pose(self, now):
         with self.lock:
@@ -255,7 +297,12 @@ class SimulatorNode:
             self.pose_pub.publish(conv.pose_stamped(item, self.frame_id, stamp))
             self.tf.sendTransform(conv.transform_msg(item, self.frame_id, self.base_frame, stamp))
         else:
-            self.scan_pub.publish(conv.laser_scan_msg(item, self.lidar_spec, self.laser_frame, stamp))
+            # tf at the scan's own stamp (the pose the lidar scanned from, as the headless runner's
+            # costmap takes it), so local_costmap never waits for the next mocap sample.
+            ranges, pose = item
+            if round(stamp.to_sec() / self.step_s) % self.substeps:      # no mocap sample at this stamp
+                self.tf.sendTransform(conv.transform_msg(pose, self.frame_id, self.base_frame, stamp))
+            self.scan_pub.publish(conv.laser_scan_msg(ranges, self.lidar_spec, self.laser_frame, stamp))
 
 
 def main():

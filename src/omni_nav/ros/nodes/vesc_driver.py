@@ -37,15 +37,12 @@ from geometry_msgs.msg import Twist
 from sensor_msgs.msg import JointState
 from std_msgs.msg import Bool
 
-from omni_nav.core.kinematics import erpm_to_rad_s
 from omni_nav.core.robot import load_robot
 from omni_nav.ros import conversions as conv
 from omni_nav.ros.params import ParamError, get_choice, get_float, run_node
 from omni_nav.vesc import codec
-from omni_nav.vesc.drive import Endpoint, WheelCommander, WheelOdometry
+from omni_nav.vesc.drive import Endpoint, WheelCommander, WheelOdometry, wheel_states
 from omni_nav.vesc.transport import SerialTransport
-
-TACH_COUNTS_PER_ERPM_REV = 6.0      # 3 x poles per mechanical revolution
 
 
 class VescDriverNode:
@@ -152,13 +149,7 @@ class VescDriverNode:
     def publish_telemetry(self, values):
         now = rospy.get_time()
         stamp = rospy.Time.now()
-        motor = self.robot.motor
-        sign = np.asarray(motor.wheel_sign, dtype=float)
-        erpm = np.array([v.rpm if v is not None else np.nan for v in values], dtype=float)
-        tach = np.array([v.tachometer if v is not None else np.nan for v in values], dtype=float)
-        velocity = erpm_to_rad_s(erpm, motor) * sign
-        counts_per_rad = TACH_COUNTS_PER_ERPM_REV * motor.erpm_per_rad_s / 60.0
-        position = tach / counts_per_rad * sign
+        position, velocity = wheel_states(values, self.robot.motor)
         joint = JointState(name=self.names, position=position.tolist(), velocity=velocity.tolist())
         joint.header.stamp = stamp
         self.joint_pub.publish(joint)

@@ -1,0 +1,93 @@
+"""Lockstep between a simulator's clock and the nodes it drives (like Gazebo's lockstep).
+
+Under CPU load a node's timer fires late in wall time; with a free-running
+clock the simulated robot then moves on without the node's answer, and a
+loaded machine drives differently from an idle one.  A :class:`Gate` per
+answering topic holds the clock instead, up to ``timeout_s`` of wall time:
+
+- periodic topics of nodes that tick at multiples of their period
+  (pid_controller's ``cmd_vel`` every 10 ms, spatial_horizon's ``subgoal``
+  every 100 ms): at each multiple the clock waits for that tick's message
+  (:meth:`Gate.triggered`);
+- triggered topics (``local_costmap`` after each scan the simulator
+  publishes): the clock waits for a message newer than the trigger, the same way;
+- requested topics (``setpoint``, one per ``subgoal``; the answer may reach
+  the simulator before the request does): the clock waits for the answer
+  unless one came within half a period before the request
+  (:meth:`Gate.requested`).
+
+Only a topic that answered within its last ``active_periods`` periods is
+waited for, so an idle or dead node costs at most one time-out; a topic that
+misses ``max_misses`` waits in a row (a node out of phase) is no longer
+waited for.  Time comes from the caller; nothing here sleeps.
+"""
+import math
+
+
+class Gate:
+    """Bookkeeping of one answering topic."""
+
+    def __init__(self, name, period_s, active_periods=3.0, max_misses=3):
+        if not period_s > 0:
+            raise ValueError('lockstep period must be > 0, got %r' % (period_s,))
+        self.name = name
+        self.period_s = float(period_s)
+        self.active_periods = active_periods
+        self.count = 0                 # messages received
+        self.seen = 0                  # count when the clock last passed an instant or trigger
+        self.last_sim_time = -math.inf
+        self.waiting = False
+        self.timeouts = 0
+        self.misses = 0                # time-outs in a row
+        self.max_misses = max_misses
+        self.engaged = False           # engage(): waited for whether or not it answered lately
+
+    def note(self, sim_time):
+        """A message arrived at simulated time ``sim_time``."""
+        self.count += 1
+        self.last_sim_time = sim_time
+
+    @property
+    def enabled(self):
+        return self.misses < self.max_misses
+
+    def engage(self, engaged):
+        """Wait for the topic from now on (a goal was accepted) or no longer (its result came)."""
+        self.engaged = engaged
+        if not engaged:
+            self.waiting = False
+
+    def _active(self, sim_time):
+        recent = sim_time - self.last_sim_time <= self.active_periods * self.period_s
+        return self.enabled and (self.engaged or recent)
+
+    def triggered(self, sim_time):
+        """The trigger of an answer went out: hold the clock until a newer message comes."""
+        self.waiting = self._active(sim_time)
+        self.seen = self.count
+        return self.waiting
+
+    def requested(self, sim_time):
+        """A request was seen: hold the clock for its answer, unless the answer overtook it."""
+        overtaken = self.count > self.seen and self.last_sim_time >= sim_time - 0.5 * self.period_s
+        self.seen = self.count
+        self.waiting = self._active(sim_time) and not overtaken
+        return self.waiting
+
+    @property
+    def answered(self):
+        if self.waiting and self.count > self.seen:
+            self.waiting, self.seen, self.misses = False, self.count, 0
+        return not self.waiting
+
+    def give_up(self):
+        """The wall time-out passed without an answer: release the clock."""
+        self.timeouts += 1
+        self.misses += 1
+        self.waiting = False
+
+
+def is_instant(sim_time, period_s, step_s):
+    """True on the simulation step that reaches a multiple of ``period_s``."""
+    k = round(sim_time / period_s)
+    return abs(sim_time - k * period_s) < 0.5 * step_s

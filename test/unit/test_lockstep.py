@@ -1,0 +1,68 @@
+"""sim.lockstep: when the simulator's clock waits for a node's answer."""
+import pytest
+
+from omni_nav.sim.lockstep import Gate, is_instant
+
+
+def test_a_triggered_topic_waits_for_the_answer_to_this_trigger():
+    gate = Gate('local_costmap', 1 / 7.0)
+    gate.note(0.0)
+    assert gate.triggered(1 / 7.0) and not gate.answered
+    gate.note(1 / 7.0)
+    assert gate.answered
+    assert gate.triggered(2 / 7.0) and not gate.answered    # an older message does not answer
+
+
+def test_an_idle_or_dead_topic_never_holds_the_clock():
+    gate = Gate('setpoint', 0.1)
+    assert not gate.triggered(0.1) and gate.answered         # never published
+    gate.note(1.0)
+    assert gate.triggered(1.2) and not gate.answered         # active: 0.2 s <= 3 periods
+    gate.give_up()                                           # the node died
+    assert gate.answered and gate.timeouts == 1
+    assert not gate.triggered(1.4)                           # 0.4 s > 3 periods: no longer waited for
+
+
+def test_a_node_out_of_phase_is_no_longer_waited_for():
+    gate = Gate('cmd_vel', 0.01)
+    for k in range(3):
+        gate.note(0.01 * k + 0.003)                  # it ticks 3 ms after each multiple
+        assert gate.triggered(0.01 * (k + 1)) and not gate.answered
+        gate.give_up()
+    gate.note(0.033)
+    assert not gate.triggered(0.04) and not gate.enabled
+
+
+def test_an_engaged_topic_is_waited_for_before_its_first_message():
+    gate = Gate('subgoal', 0.1)
+    gate.engage(True)                                # a goal was accepted: the first subgoal is due
+    assert gate.triggered(0.1) and not gate.answered
+    gate.engage(False)                               # the goal ended without a subgoal (no plan)
+    assert gate.answered
+
+
+def test_instants_on_a_600_hz_step():
+    step = 1.0 / 600.0
+    hits = [k for k in range(1, 601) if is_instant(k * step, 0.01, step)]
+    assert len(hits) == 100 and hits[:2] == [6, 12]
+    assert [k for k in range(1, 121) if is_instant(k * step, 0.1, step)] == [60, 120]
+    with pytest.raises(ValueError):
+        Gate('x', 0.0)
+
+
+def test_a_requested_topic_is_owed_one_answer_per_request_in_either_order():
+    gate = Gate('setpoint', 0.1)
+    gate.note(0.0)
+    assert gate.requested(0.1) and not gate.answered
+    gate.note(0.1)
+    assert gate.answered
+    gate.note(0.2)                                   # the answer overtook its request
+    gate.requested(0.2)
+    assert gate.answered
+    gate.requested(0.3)
+    assert not gate.answered
+    gate.give_up()                                   # a request left unanswered is forgotten
+    gate.requested(0.4)
+    assert not gate.answered
+    gate.note(0.4)
+    assert gate.answered
