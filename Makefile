@@ -21,7 +21,7 @@ DEBS := ros-core-dev catkin python3-rospy python3-rostest python3-roslaunch pyth
 	python3-matplotlib python3-numba python3-tf2-geometry-msgs python3-skimage python3-pytest \
 	python3-hypothesis flake8 catkin-lint rosbash rviz xvfb xdotool libgl1-mesa-dri x11-utils imagemagick
 
-.PHONY: all setup debs build test unit lint catkin-lint rostest demo bench bench-full clean
+.PHONY: all setup debs build test unit lint catkin-lint rostest demo bench bench-full mutation clean
 
 all: build
 
@@ -70,6 +70,13 @@ bench: build
 
 bench-full: build
 	@$(ENV) $(PYTHON) bench/run_all.py --full
+
+# Mutation run (not in CI, about an hour): mutmut from PyPI in a venv that sees Debian's packages.
+MUTVENV := $(BUILD)/venv-mutation
+mutation: build
+	@[ -x $(MUTVENV)/bin/mutmut ] || { $(PYTHON) -m venv --system-site-packages $(MUTVENV) && \
+	  $(MUTVENV)/bin/pip install -q 'mutmut==2.4.5'; }
+	@$(ENV) $(PYTHON) bench/mutation.py --mutmut $(MUTVENV)/bin/mutmut $(MUTATION_ARGS)
 
 clean:
 	rm -rf $(BUILD)

@@ -19,7 +19,7 @@ from omni_nav.core.grid_map import GridMap
 from omni_nav.core.grid_search import search
 from omni_nav.core.local_costmap import LocalCostmap, LocalCostmapParams
 from omni_nav.core.movingai import read_map, read_scen
-from omni_nav.core.planner import GlobalPlanner, PlannerParams
+from omni_nav.core.planner import GlobalPlanner, PlannerParams, cost_multiplier
 from omni_nav.core.position_controller import ControllerParams, PositionController
 from omni_nav.core.robot import load_robot
 from omni_nav.core.thesis_experiments import EXPERIMENTS
@@ -62,7 +62,7 @@ def random_map(seed=7, size=1000, rectangles=250):
         lethal[r:r + h, c:c + w] = True
     lethal[:30, :30] = lethal[-30:, -30:] = False
     costs = inflate(lethal, np.zeros_like(lethal), 0.05, 0.25, 0.55, 10.0)
-    return np.where(costs >= 253, -1.0, 1.0 + 3.0 * costs / 50.0), lethal
+    return cost_multiplier(costs, PlannerParams()), lethal
 
 
 def planner_footprint_1000():

@@ -13,6 +13,7 @@ import numpy as np
 
 from bench_common import header
 
+from omni_nav.core.costmap import MAP_OCCUPIED
 from omni_nav.core.position_controller import ControllerParams
 from omni_nav.core.robot import load_robot
 from omni_nav.core.thesis_experiments import EXPERIMENTS, MECANUM_WAYPOINTS
@@ -102,8 +103,9 @@ def obstacles():
 
 def path_following():
     print('\n### Path following with VFH on (Figs. 6.15-6.16), no unmapped obstacles\n')
-    print('Straight: the empty arena; course: the S-shape walls in the map (a path with bends).\n')
-    print('| course | robot | controller | reached | time [s] | mean / max distance from the path [m] | thesis |')
+    print('Straight: the empty arena; course: the S-shape walls in the map (a path with bends). Distance from '
+          'the first plan: mean over time, mean over the distance travelled, max.\n')
+    print('| course | robot | controller | reached | time [s] | mean (time) / mean (distance) / max [m] | thesis |')
     print('|---|---|---|---|---|---|---|')
     courses = (('straight', 'world_arena.yaml', (-2.5, -2.6, 0.0), (3.0, 0.5, 0.0)),
                ('course', 'world_course.yaml', None, None))
@@ -111,16 +113,22 @@ def path_following():
         world = load_world(os.path.join(MAPS, world_file))
         for robot_name in ('omni', 'mecanum'):
             robot = load_robot(robot_name)
-            for label, params in (('P, Kp 2', ControllerParams(kp=(2.0,) * 3)),
-                                  ('PI, Kp 1.5, Ki 0.5', ControllerParams(kp=(1.5,) * 3, ki=(0.5,) * 3)),
-                                  ('PI, Kp 1.5, Ki 0.5, integral zone 0.15',
-                                   ControllerParams(kp=(1.5,) * 3, ki=(0.5,) * 3, integral_zone_m=0.15))):
+            improved = nav_params(robot, 'improved')
+            no_limit = improved.with_values(vfh=improved.vfh.with_values(slowdown_time_s=0.0))
+            for label, params, nav in (
+                    ('P, Kp 2', ControllerParams(kp=(2.0,) * 3), improved),
+                    ('P, Kp 2, no speed limit', ControllerParams(kp=(2.0,) * 3), no_limit),
+                    ('PI, Kp 1.5, Ki 0.5', ControllerParams(kp=(1.5,) * 3, ki=(0.5,) * 3), improved),
+                    ('PI, Kp 1.5, Ki 0.5, integral zone 0.15',
+                     ControllerParams(kp=(1.5,) * 3, ki=(0.5,) * 3, integral_zone_m=0.15), improved)):
                 run = run_scenario(Scenario(robot, start or world.start, [goal or world.goal], world=world,
-                                            nav=nav_params(robot, 'improved'), params=params, timeout_s=60.0))
+                                            nav=nav, params=params, timeout_s=60.0))
                 mean, worst = run.path_tracking_error()
+                by_distance, _ = run.path_tracking_error(per='distance')
                 thesis = 'about 0.03 (PI)' if 'PI' in label else 'not satisfactory (Fig. 6.15)'
-                print('| %s | %s | %s | %s | %.1f | %.3f / %.3f | %s |'
-                      % (course, robot_name, label, run.reached, run.time_to_goal_s, mean, worst, thesis))
+                print('| %s | %s | %s | %s | %.1f | %.3f / %.3f / %.3f | %s |'
+                      % (course, robot_name, label, run.reached, run.time_to_goal_s, mean, by_distance, worst,
+                         thesis))
 
 
 def plot_runs(path, world, runs, legend):
@@ -131,7 +139,7 @@ def plot_runs(path, world, runs, legend):
     x0, x1, y0, y1 = world.truth.extent()
     fig, ax = plt.subplots(figsize=(8, 5.5))
     ax.imshow(world.occupied, origin='lower', extent=(x0, x1, y0, y1), cmap='Greys', alpha=0.6)
-    static = world.static_map.data >= 65
+    static = world.static_map.data >= MAP_OCCUPIED
     ax.contour(static, levels=[0.5], origin='lower', extent=world.static_map.extent(), colors='k', linewidths=0.5)
     for label, run in runs:
         ax.plot(run.pose[:, 0], run.pose[:, 1], label='%s %s' % (legend, label))

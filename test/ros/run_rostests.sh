@@ -5,9 +5,15 @@ set -u
 log_dir=$1; shift
 tests=("$@")
 [ ${#tests[@]} -gt 0 ] || tests=($(cd "$(dirname "$0")" && ls *.test))
-passed=0; failed=0; status=0
+passed=0; failed=0; skipped=0; status=0
+barn=$(/usr/bin/python3 -c 'from omni_nav.sim.barn import barn_dir; print(barn_dir())')
 for t in "${tests[@]}"; do
   name=$(basename "$t")
+  if [[ $name == *barn* ]] && [ ! -d "$barn" ]; then
+    echo "-- rostest $name SKIPPED: BARN data not found at $barn (../shared/benchmarks/barn or \$OMNI_NAV_BARN_DIR)"
+    skipped=$((skipped + 1))
+    continue
+  fi
   log="$log_dir/$name.log"
   echo "-- rostest $name"
   rostest --text omni_nav "$name" > "$log" 2>&1
@@ -27,5 +33,5 @@ for t in "${tests[@]}"; do
   passed=$((passed + n - (e + f > n ? n : e + f)))
   failed=$((failed + bad))
 done
-echo "rostest: $passed passed, $failed failed"
+echo "rostest: $passed passed, $failed failed, $skipped skipped"
 exit $status

@@ -86,6 +86,21 @@ class Plan:
     cells_expanded: int
 
 
+def cost_multiplier(costs, params):
+    """GlobalPlanner's cost of entering each cell, per unit of step length, from costmap_2d costs.
+
+    neutral_cost + cost_factor * c, divided by neutral_cost so free space costs 1 per cell;
+    unknown (255) costs like c = 252 with ``allow_unknown``; lethal_cost and above (and unknown
+    without ``allow_unknown``) are impassable, -1.
+    """
+    p = params
+    mult = 1.0 + p.cost_factor * np.asarray(costs, dtype=np.float64) / p.neutral_cost
+    unknown = costs == cm.NO_INFORMATION
+    mult[unknown] = 1.0 + p.cost_factor * 252.0 / p.neutral_cost if p.allow_unknown else -1.0
+    mult[(costs >= p.lethal_cost) & ~unknown] = -1.0
+    return mult
+
+
 def shortcut_path(cells, multiplier, window=400):
     """Any-angle shortcuts of a grid path (line-of-sight "string pulling").
 
@@ -183,11 +198,7 @@ class GlobalPlanner:
             inscribed, inflation = 0.0, inflation - inscribed
         self.costs = cm.inflate(lethal, values < 0, self.grid.resolution, inscribed, inflation,
                                 p.cost_scaling_factor)
-        mult = 1.0 + p.cost_factor * self.costs.astype(np.float64) / p.neutral_cost
-        unknown = self.costs == cm.NO_INFORMATION
-        mult[unknown] = 1.0 + p.cost_factor * 252.0 / p.neutral_cost if p.allow_unknown else -1.0
-        mult[(self.costs >= p.lethal_cost) & ~unknown] = -1.0
-        self.multiplier = mult
+        self.multiplier = cost_multiplier(self.costs, p)
         self._labels = None
         self._stale = False
 

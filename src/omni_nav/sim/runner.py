@@ -74,12 +74,19 @@ class RunResult:
     def success(self):
         return self.reached and self.collisions == 0
 
-    def path_tracking_error(self, path=None):
-        """Mean and max distance [m] from the trajectory to ``path`` (default: the first plan)."""
+    def path_tracking_error(self, path=None, per='time'):
+        """Mean and max distance [m] from the trajectory to ``path`` (default: the first plan).
+
+        ``per``: the mean over time (every sample), or over ``distance`` travelled (each sample
+        weighted by the way to the next one, so standing still or slowing down weighs nothing more).
+        """
         path = path if path is not None else self.plan
         if not path:
             return math.nan, math.nan
         d = distances_to_polyline(self.pose[:, :2], np.asarray(path)[:, :2])
+        if per == 'distance':
+            step = np.hypot(*np.diff(self.pose[:, :2], axis=0).T)
+            return float(np.sum(d[:-1] * step) / max(np.sum(step), 1e-12)), float(d.max())
         return float(d.mean()), float(d.max())
 
 

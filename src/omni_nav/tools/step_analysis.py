@@ -1,5 +1,4 @@
 """Per-axis step metrics of a recorded run, the comparison table and plots."""
-import math
 
 import numpy as np
 
@@ -105,9 +104,3 @@ def split_by_setpoint(t_pose, poses, t_sp, setpoints, min_step=(0.1, 0.1, 0.1)):
         if mask.sum() >= 3:
             out.append((tuple(sp), t_pose[mask], np.asarray(poses)[mask]))
     return out
-
-
-def is_finite_metrics(metrics):
-    """True when every metric of every axis is a finite number."""
-    return all(math.isfinite(v) for m in metrics.values()
-               for v in (m.rise_time_s, m.settling_time_s, m.overshoot_pct, m.steady_state_error))

@@ -1,0 +1,160 @@
+#!/usr/bin/env python3
+"""Mutation run: how many small faults planted in core/ and vesc/codec.py do the unit tests catch?
+
+mutmut (2.4, from PyPI; ``make mutation`` installs it in .build/) plants one
+fault at a time - an operator flipped, a constant changed, a condition
+inverted, a string altered - and runs the unit tests of that module; a
+mutant the tests do not notice "survives".  The run works on a copy of the
+repository (mutmut edits files in place), one module at a time with the
+test files that import it, and prints the mutation score per module, then
+every survivor with its diff, sorted into:
+
+- message: only the text of an error or log message changed;
+- default: a dataclass default changed (a parameter value, not logic);
+- logic: anything else - the ones worth a test, to triage by hand.
+
+Not part of CI (it takes about an hour on 2 cores).  Usage:
+  bench/mutation.py [--modules core/pid.py vesc/codec.py ...] [--out bench/MUTATION.md]
+"""
+import argparse
+import os
+import re
+import shutil
+import sqlite3
+import subprocess
+import sys
+import tempfile
+import time
+
+from bench_common import header
+
+REPO = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), '..'))
+SLOW_TESTS = ('test_scenarios.py', 'test_launch_files.py')   # closed-loop runs and roslaunch: minutes each
+# Modules whose tests do not import them by name (they reach them through another module).
+EXTRA_TESTS = {'first_order': ['test_plant_and_runner.py', 'test_tools.py'],
+               'raytrace': ['test_vfh_and_costmap.py'], 'grid_search': ['test_planner.py'],
+               'costmap': ['test_planner.py', 'test_vfh_and_costmap.py'],
+               'thesis_experiments': ['test_plant_and_runner.py']}
+
+
+def default_modules():
+    core = sorted('core/' + n for n in os.listdir(os.path.join(REPO, 'src', 'omni_nav', 'core'))
+                  if n.endswith('.py') and n != '__init__.py')
+    return core + ['vesc/codec.py']
+
+
+def tests_for(module):
+    """Unit test files that import ``module`` (e.g. core/pid.py), plus the known indirect ones."""
+    name = os.path.splitext(os.path.basename(module))[0]
+    package = os.path.dirname(module)
+    pattern = re.compile(r'omni_nav\.%s\.%s\b|from omni_nav\.%s import [^\n]*\b%s\b' % (package, name, package, name))
+    folder = os.path.join(REPO, 'test', 'unit')
+    found = [f for f in sorted(os.listdir(folder)) if f.startswith('test_') and f not in SLOW_TESTS
+             and pattern.search(open(os.path.join(folder, f)).read())]
+    return sorted(set(found + EXTRA_TESTS.get(name, [])))
+
+
+def copy_repo(dest):
+    files = subprocess.run(['git', 'ls-files'], cwd=REPO, capture_output=True, text=True, check=True).stdout.split()
+    for rel in files:
+        if rel.startswith(('bench/plots/', 'docs/')):
+            continue
+        os.makedirs(os.path.join(dest, os.path.dirname(rel)), exist_ok=True)
+        shutil.copy2(os.path.join(REPO, rel), os.path.join(dest, rel))
+
+
+def run_module(work, module, python, mutmut):
+    tests = tests_for(module)
+    runner = '%s -m pytest -x -q -p no:cacheprovider %s' % (python, ' '.join('test/unit/' + t for t in tests))
+    env = dict(os.environ, PYTHONPATH=os.path.join(work, 'src'), NUMBA_CACHE_DIR=os.path.join(work, '.numba'),
+               PYTHONDONTWRITEBYTECODE='1')
+    start = time.monotonic()
+    subprocess.run([mutmut, 'run', '--paths-to-mutate', 'src/omni_nav/' + module, '--runner', runner,
+                    '--tests-dir', 'test/unit', '--no-progress'], cwd=work, env=env,
+                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL, check=False)
+    return tests, time.monotonic() - start
+
+
+def mutant_rows(work, module):
+    """(id, status, line number, source line) of every mutant of ``module``, from mutmut's cache."""
+    db = sqlite3.connect(os.path.join(work, '.mutmut-cache'))
+    rows = db.execute('SELECT Mutant.id, Mutant.status, Line.line_number, Line.line FROM Mutant '
+                      'JOIN Line ON Mutant.line = Line.id JOIN SourceFile ON Line.sourcefile = SourceFile.id '
+                      'WHERE SourceFile.filename = ?', ('src/omni_nav/' + module,)).fetchall()
+    db.close()
+    return rows
+
+
+def show(work, mutmut, mutant_id):
+    out = subprocess.run([mutmut, 'show', str(mutant_id)], cwd=work, capture_output=True, text=True).stdout
+    return [line for line in out.splitlines() if line[:1] in '+-' and not line.startswith(('+++', '---'))]
+
+
+def kind_of(diff):
+    """message, default or logic (see the module docstring)."""
+    removed = [d[1:] for d in diff if d.startswith('-')]
+    added = [d[1:] for d in diff if d.startswith('+')]
+    if removed and added:
+        strip = re.compile(r"'[^']*'|\"[^\"]*\"")
+        if strip.sub("''", removed[0]) == strip.sub("''", added[0]):
+            return 'message'
+        if re.match(r'\s+\w+: [\w\[\], .]+ = ', removed[0]):
+            return 'default'
+    return 'logic'
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument('--modules', nargs='*', default=None, help='paths under src/omni_nav (default: all)')
+    parser.add_argument('--out', default=os.path.join(REPO, 'bench', 'MUTATION.md'))
+    parser.add_argument('--mutmut', default=shutil.which('mutmut') or 'mutmut')
+    args = parser.parse_args(argv)
+    python = os.path.join(os.path.dirname(args.mutmut), 'python3') if os.path.dirname(args.mutmut) else sys.executable
+    modules = args.modules or default_modules()
+    lines = [header('Mutation run (mutmut 2.4) over core/ and vesc/codec.py')]
+    table = ['| module | tests | mutants | killed | survived | timeout/suspicious | score [%] | minutes |',
+             '|---|---|---|---|---|---|---|---|']
+    survivors = []
+    totals = [0, 0, 0]
+    with tempfile.TemporaryDirectory(prefix='omni_nav_mutation_') as work:
+        copy_repo(work)
+        for k, module in enumerate(modules, 1):
+            tests, seconds = run_module(work, module, python, args.mutmut)
+            rows = mutant_rows(work, module)
+            killed = sum(r[1] == 'ok_killed' for r in rows)
+            survived = [r for r in rows if r[1] == 'bad_survived']
+            other = sum(r[1] in ('bad_timeout', 'ok_suspicious') for r in rows)
+            tested = killed + len(survived) + other
+            score = 100.0 * (killed + other) / tested if tested else float('nan')
+            totals = [totals[0] + tested, totals[1] + killed + other, totals[2] + len(survived)]
+            table.append('| %s | %s | %d | %d | %d | %d | %.1f | %.1f |' % (
+                module, ', '.join(tests) or '-', tested, killed, len(survived), other, score, seconds / 60))
+            print('[%d/%d] %s: %d mutants, %d survived, %.0f s'
+                  % (k, len(modules), module, tested, len(survived), seconds), flush=True)
+            for mutant_id, _, line_no, _ in survived:
+                diff = show(work, args.mutmut, mutant_id)
+                survivors.append((module, line_no + 1, kind_of(diff), diff))
+    lines.append('Timeouts and suspicious mutants (the tests ran much slower) count as caught.\n')
+    lines += table
+    lines.append('\nTotal: %d mutants, %d caught, %d survived: mutation score %.1f %%.\n'
+                 % (totals[0], totals[1], totals[2], 100.0 * totals[1] / max(totals[0], 1)))
+    for kind in ('logic', 'default', 'message'):
+        chosen = [s for s in survivors if s[2] == kind]
+        lines.append('## Survivors: %s (%d)\n' % (kind, len(chosen)))
+        if kind == 'message':
+            lines.append('Only the text of a message changed; not worth a test each.\n')
+            continue
+        for module, line_no, _, diff in chosen:
+            before = diff[0][1:].strip() if diff else '?'
+            after = diff[1][1:].strip() if len(diff) > 1 else '?'
+            lines.append('- %s:%d `%s` -> `%s`' % (module, line_no, before, after))
+        lines.append('')
+    text = '\n'.join(lines) + '\n'
+    with open(args.out, 'w') as f:
+        f.write(text)
+    print(text)
+    return 0
+
+
+if __name__ == '__main__':
+    sys.exit(main())

@@ -1,0 +1,157 @@
+"""core.navigation: the one composition of the stack, its presets and its policies."""
+import math
+
+import numpy as np
+import pytest
+
+from omni_nav.core.grid_map import GridMap
+from omni_nav.core.navigation import (DISABLED, HOLD, PRESETS, NavigationStack, Obstacles, Planning, Subgoals,
+                                      nav_params)
+from omni_nav.core.planner import Plan, PlanningError
+from omni_nav.core.position_controller import IDLE, MOVING, REACHED, ControllerParams
+from omni_nav.core.robot import load_robot
+from omni_nav.core.vfh import CLEAR, DETOUR, STUCK
+
+
+@pytest.fixture(scope='module')
+def mecanum():
+    return load_robot('mecanum')
+
+
+def free_grid(size=120, res=0.05, origin=(-3.0, -3.0)):
+    return GridMap(np.zeros((size, size), dtype=np.int8), res, origin + (0.0,))
+
+
+@pytest.mark.parametrize('padding', [None, 0.0, 0.12])
+def test_one_padding_reaches_planner_vfh_and_line_of_sight(mecanum, padding):
+    nav = nav_params(mecanum, 'improved', padding)
+    expected = 0.05 if padding is None else padding
+    assert nav.planner.footprint_padding_m == expected
+    assert nav.planner.inscribed_radius_m == pytest.approx(mecanum.inscribed_radius_m + expected)
+    assert nav.vfh.footprint_padding_m == expected
+    assert Subgoals(nav).line_of_sight(free_grid(), 0.0).params.footprint_padding_m == expected
+
+
+def test_presets(mecanum):
+    assert set(PRESETS) == {'thesis', 'improved', 'off'}
+    thesis, improved, off = (nav_params(mecanum, p) for p in ('thesis', 'improved', 'off'))
+    assert thesis.vfh.footprint == () and thesis.planner.footprint == () and thesis.vfh.cost_threshold == 50
+    assert not (thesis.observed_obstacles or thesis.line_of_sight or thesis.replan_on_blocked)
+    assert improved.vfh.footprint == tuple(mecanum.footprint) == improved.planner.footprint
+    assert improved.observed_obstacles and improved.line_of_sight and improved.replan_on_blocked
+    assert improved.vfh.hysteresis and improved.vfh.escape and improved.vfh.slowdown_time_s > 0
+    assert not off.vfh.enabled and off.vfh.cost_threshold == thesis.vfh.cost_threshold
+    assert improved.costmap.inscribed_radius_m == mecanum.inscribed_radius_m
+    assert improved.planner.inflation_radius_m == pytest.approx(max(0.55, mecanum.inscribed_radius_m + 0.15))
+    with pytest.raises(ValueError, match='preset'):
+        nav_params(mecanum, 'fast')
+    with pytest.raises(ValueError, match='padding'):
+        nav_params(mecanum, 'improved', -0.1)
+    assert nav_params(mecanum, 'improved', lookahead_m=2.0).horizon.lookahead_m == 2.0
+
+
+def test_obstacles_hold_without_a_fresh_costmap_and_pass_through_when_disabled(mecanum):
+    stage = Obstacles(nav_params(mecanum, 'improved'))
+    pose, subgoal = (0.0, 0.0, 0.0), (1.0, 0.0, 0.0)
+    assert stage.step(pose, subgoal, None, math.inf).status == HOLD
+    held = stage.step(pose, subgoal, free_grid(), 1.5)             # older than max_costmap_age (1 s)
+    assert held.status == HOLD and held.setpoint == pose and held.speed_limit_m_s == math.inf
+    fresh = stage.step(pose, subgoal, free_grid(), 0.2)
+    assert fresh.status == CLEAR and fresh.setpoint == subgoal and fresh.result is not None
+    off = Obstacles(nav_params(mecanum, 'off'))
+    assert off.step(pose, subgoal, None, math.inf).status == DISABLED
+    assert off.step(pose, subgoal, None, math.inf).setpoint == subgoal
+
+
+def straight(length=3.0, n=61):
+    return [(length * i / (n - 1), 0.0, 0.0) for i in range(n)]
+
+
+def test_failed_replans_are_retried_after_the_period_and_then_abort(mecanum):
+    nav = nav_params(mecanum, 'improved')
+    stage = Subgoals(nav)
+    stage.start(straight(), (3.0, 0.0, 0.0), 0.0)
+    pose = (0.0, 1.5, 0.0)                                 # 1.5 m off the path: off_path
+    assert stage.step(pose, 0.1).replan == 'off_path'
+    period = nav.horizon.blocked_replan_period_s
+    assert not stage.replan_failed(0.1)
+    assert stage.step(pose, 0.1 + 0.5 * period).replan is None       # no retry before the period
+    assert stage.step(pose, 0.1 + period).replan == 'off_path'
+    failures = nav.horizon.max_replan_failures
+    aborted = [stage.replan_failed(0.1 + k * period) for k in range(1, failures)]
+    assert aborted == [False] * (failures - 2) + [True]
+
+
+def test_a_blocked_vfh_asks_for_a_replan_only_with_replan_on_blocked(mecanum):
+    for preset, expected in (('improved', 'blocked'), ('thesis', None)):
+        stage = Subgoals(nav_params(mecanum, preset))
+        stage.start(straight(), (3.0, 0.0, 0.0), 0.0)
+        for status in (DETOUR, STUCK):
+            assert stage.step((0.5, 0.0, 0.0), 2.0, None, status).replan == expected
+        assert stage.step((0.5, 0.0, 0.0), 2.0, None, CLEAR).replan is None
+
+
+def test_a_periodic_replan_replaces_the_path_only_when_clearly_shorter(mecanum):
+    stage = Subgoals(nav_params(mecanum, 'improved'))
+    stage.start(straight(), (3.0, 0.0, 0.0), 0.0)
+    stage.step((0.0, 0.0, 0.0), 0.1)
+    longer = Plan(straight(), 3.0, (3.0, 0.0, 0.0), False, 0)
+    assert not stage.replanned(longer, 'periodic', (0.0, 0.0, 0.0), 1.0)
+    shorter = Plan(straight(2.0, 41), 2.0, (2.0, 0.0, 0.0), False, 0)
+    assert stage.replanned(shorter, 'periodic', (0.0, 0.0, 0.0), 1.0)
+    assert stage.horizon.goal[:2] == (2.0, 0.0)            # the plan's end is the goal now
+
+
+def test_success_needs_the_goal_as_subgoal_the_controller_reached_and_the_pose_in_tolerance(mecanum):
+    stage = Subgoals(nav_params(mecanum, 'improved'))
+    goal = (3.0, 0.0, 0.5)
+    stage.start(straight(), goal, 0.0)
+    near = (2.95, 0.0, 0.5)
+    assert not stage.reached(near, REACHED)                # no subgoal yet
+    stage.step(near, 0.1)
+    assert stage.reached(near, REACHED)
+    assert not stage.reached(near, MOVING)
+    assert not stage.reached((2.7, 0.0, 0.5), REACHED)     # 0.3 m off: outside xy_tolerance
+    assert not stage.reached((2.95, 0.0, 0.8), REACHED)    # 0.3 rad off: outside yaw_tolerance
+    stage.step((1.0, 0.0, 0.5), 0.2)                       # far again: the subgoal is on the path
+    assert not stage.reached(near, REACHED)
+
+
+def test_planning_sees_observed_obstacles_only_when_the_preset_says_so(mecanum):
+    data = np.zeros((40, 100), dtype=np.int8)
+    data[0, :] = data[-1, :] = 100
+    static = GridMap(data, 0.05, (0.0, 0.0, 0.0))
+    local = GridMap(np.zeros((40, 40), dtype=np.int8), 0.05, (1.5, 0.0, 0.0))
+    local.data[4:36, 20:23] = 100                          # a wall across, 4 cells short of each side
+    planners = {}
+    for preset in ('thesis', 'improved'):
+        planners[preset] = Planning(nav_params(mecanum, preset).with_values(goal_tolerance_m=0.0), static)
+        planners[preset].observe(local)
+    # thesis: the wall is never seen, straight through; improved: its 15 cm gaps are too narrow.
+    assert planners['thesis'].plan((0.5, 1.0, 0.0), (4.5, 1.0, 0.0)).length_m == pytest.approx(4.0, abs=0.06)
+    with pytest.raises(PlanningError) as err:
+        planners['improved'].plan((0.5, 1.0, 0.0), (4.5, 1.0, 0.0))
+    assert err.value.reason == 'disconnected'
+
+
+def test_stack_aborts_a_goal_without_a_plan_and_says_why(mecanum):
+    data = np.zeros((40, 40), dtype=np.int8)
+    data[:, 20:22] = 100                                    # a wall from side to side
+    stack = NavigationStack(nav_params(mecanum, 'improved').with_values(goal_tolerance_m=0.0),
+                            ControllerParams(), GridMap(data, 0.05, (0.0, 0.0, 0.0)))
+    assert not stack.set_goal((1.8, 1.0, 0.0), (0.4, 1.0, 0.0), 0.0)
+    assert stack.aborted and stack.failure.startswith('disconnected')
+    assert stack.nav_tick((0.4, 1.0, 0.0), 0.1) is None and stack.controller.status == IDLE
+
+
+def test_stack_turns_a_goal_into_controller_set_points_with_the_vfh_limit(mecanum):
+    stack = NavigationStack(nav_params(mecanum, 'improved'), ControllerParams(),
+                            GridMap(np.zeros((60, 100), dtype=np.int8), 0.05, (-1.0, -1.5, 0.0)))
+    pose = (0.0, 0.0, 0.0)
+    assert stack.set_goal((3.0, 0.0, 0.0), pose, 0.0)
+    assert stack.nav_tick(pose, 0.1).status == HOLD        # no costmap yet: hold
+    stack.on_costmap(free_grid(), 0.1)
+    step = stack.nav_tick(pose, 0.2)
+    assert step.status == CLEAR and stack.controller.status == MOVING
+    assert stack.controller.active_waypoint[:2] == pytest.approx((1.0, 0.0), abs=0.03)   # L = 1 m ahead
+    assert stack.controller.speed_limit == step.speed_limit_m_s
