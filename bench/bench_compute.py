@@ -158,7 +158,8 @@ def main():
     print('|---|---|---|---|')
     for label, t, cost, expanded in planners_1000():
         print('| %s | %.1f | %.1f | %s |' % (label, t * 1e3, cost, expanded if expanded is not None else '-'))
-    print('| C++ GlobalPlanner / navfn (issue figures, not measured here) | 45 / 29 | | |')
+    print('| C++ GlobalPlanner / navfn, quoted from issue 16 (same map, a hand-built navigation; not measured by '
+          'this bench) | 50.1 / 31.8 | | |')
     print('\n### GlobalPlanner on that map: inscribed circle vs footprint configuration space\n')
     print('Cost update = what a new start heading or a merge of observed obstacles costs; make_plan = A*, '
           'shortcuts and resampling, corner to corner.\n')

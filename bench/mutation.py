@@ -111,11 +111,8 @@ def main(argv=None):
     args = parser.parse_args(argv)
     python = os.path.join(os.path.dirname(args.mutmut), 'python3') if os.path.dirname(args.mutmut) else sys.executable
     modules = args.modules or default_modules()
-    lines = [header('Mutation run (mutmut 2.4) over core/ and vesc/codec.py')]
-    table = ['| module | tests | mutants | killed | survived | timeout/suspicious | score [%] | minutes |',
-             '|---|---|---|---|---|---|---|---|']
+    table = []
     survivors = []
-    totals = [0, 0, 0]
     with tempfile.TemporaryDirectory(prefix='omni_nav_mutation_') as work:
         copy_repo(work)
         for k, module in enumerate(modules, 1):
@@ -124,20 +121,32 @@ def main(argv=None):
             killed = sum(r[1] == 'ok_killed' for r in rows)
             survived = [r for r in rows if r[1] == 'bad_survived']
             other = sum(r[1] in ('bad_timeout', 'ok_suspicious') for r in rows)
-            tested = killed + len(survived) + other
-            score = 100.0 * (killed + other) / tested if tested else float('nan')
-            totals = [totals[0] + tested, totals[1] + killed + other, totals[2] + len(survived)]
-            table.append('| %s | %s | %d | %d | %d | %d | %.1f | %.1f |' % (
-                module, ', '.join(tests) or '-', tested, killed, len(survived), other, score, seconds / 60))
+            table.append((module, tests, killed + len(survived) + other, killed + other, len(survived), seconds))
             print('[%d/%d] %s: %d mutants, %d survived, %.0f s'
-                  % (k, len(modules), module, tested, len(survived), seconds), flush=True)
+                  % (k, len(modules), module, table[-1][2], len(survived), seconds), flush=True)
             for mutant_id, _, line_no, _ in survived:
                 diff = show(work, args.mutmut, mutant_id)
                 survivors.append((module, line_no + 1, kind_of(diff), diff))
+            write_report(args.out, table, survivors, len(modules))      # partial results survive
+    print(open(args.out).read())
+    return 0
+
+
+def write_report(path, table, survivors, planned):
+    lines = [header('Mutation run (mutmut 2.4) over core/ and vesc/codec.py')]
+    if len(table) < planned:
+        lines.append('(%d of %d modules so far)\n' % (len(table), planned))
     lines.append('Timeouts and suspicious mutants (the tests ran much slower) count as caught.\n')
-    lines += table
+    lines.append('| module | tests | mutants | caught | survived | score [%] | minutes |')
+    lines.append('|---|---|---|---|---|---|---|')
+    for module, tests, tested, caught, survived, seconds in table:
+        lines.append('| %s | %s | %d | %d | %d | %.1f | %.1f |' % (
+            module, ', '.join(tests) or '-', tested, caught, survived,
+            100.0 * caught / tested if tested else float('nan'), seconds / 60))
+    tested = sum(row[2] for row in table)
+    caught = sum(row[3] for row in table)
     lines.append('\nTotal: %d mutants, %d caught, %d survived: mutation score %.1f %%.\n'
-                 % (totals[0], totals[1], totals[2], 100.0 * totals[1] / max(totals[0], 1)))
+                 % (tested, caught, tested - caught, 100.0 * caught / max(tested, 1)))
     for kind in ('logic', 'default', 'message'):
         chosen = [s for s in survivors if s[2] == kind]
         lines.append('## Survivors: %s (%d)\n' % (kind, len(chosen)))
@@ -149,11 +158,8 @@ def main(argv=None):
             after = diff[1][1:].strip() if len(diff) > 1 else '?'
             lines.append('- %s:%d `%s` -> `%s`' % (module, line_no, before, after))
         lines.append('')
-    text = '\n'.join(lines) + '\n'
-    with open(args.out, 'w') as f:
-        f.write(text)
-    print(text)
-    return 0
+    with open(path, 'w') as f:
+        f.write('\n'.join(lines) + '\n')
 
 
 if __name__ == '__main__':

@@ -32,12 +32,16 @@ def test_inflation_values():
     d = 0.35
     assert costs[20, 27] == int(252 * math.exp(-10.0 * (d - 0.25)))
     assert costs[20, 32] == 0                                # d = 0.6 > inflation radius
+    # costmap_2d inflates out to and including the inflation radius (d = 0.55: 11 cells).
+    assert costs[20, 31] == int(252 * math.exp(-10.0 * (0.55 - 0.25))) > 0
     unknown = np.zeros_like(lethal)
     unknown[20, 22] = unknown[0, 0] = True
     costs = cm.inflate(lethal, unknown, 0.05, 0.25, 0.55, 10.0)
     assert costs[20, 22] == cm.INSCRIBED and costs[0, 0] == cm.NO_INFORMATION
     with pytest.raises(ValueError):
         cm.inflate(lethal, unknown, 0.05, 0.3, 0.2, 10.0)
+    flat = cm.inflate(lethal, unknown, 0.05, 0.3, 0.3, 10.0)  # inflation radius = inscribed: allowed
+    assert flat[20, 25] == cm.INSCRIBED and flat[20, 27] == 0
 
 
 def test_from_occupancy_inverts_the_table_where_it_can():
@@ -46,6 +50,19 @@ def test_from_occupancy_inverts_the_table_where_it_can():
     values = cm.to_occupancy(np.arange(1, 253))
     back = cm.from_occupancy(values)
     assert np.all(cm.to_occupancy(back) == values)
+    # Each OccupancyGrid value 1..98 maps back to the smallest internal cost that gives it.
+    table = cm.TRANSLATION.astype(int)
+    smallest = [min(c for c in range(1, 253) if table[c] == v) for v in range(1, 99)]
+    assert cm.from_occupancy(np.arange(1, 99)).tolist() == smallest
+
+
+def test_a_map_cell_at_map_servers_occupied_threshold_is_an_obstacle():
+    """occupied_thresh 0.65: an OccupancyGrid value of 65 (scale mode) is an obstacle, 64 is not."""
+    data = np.zeros((20, 20), dtype=np.int8)
+    data[10, 5], data[10, 15] = 65, 64
+    planner = GlobalPlanner(PlannerParams(inscribed_radius_m=0.05, inflation_radius_m=0.05))
+    planner.set_map(GridMap(data, 0.05, (0.0, 0.0, 0.0)))
+    assert planner.costs[10, 5] == cm.LETHAL and planner.costs[10, 15] == 0
 
 
 def reference_dijkstra(multiplier, start, goal):

@@ -11,7 +11,6 @@ OccupancyGrid values: 0 -> 0, 253 -> 99, 254 -> 100, 255 -> -1,
 import numpy as np
 from scipy import ndimage
 
-FREE = 0
 INSCRIBED = 253
 LETHAL = 254
 NO_INFORMATION = 255
