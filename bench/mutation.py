@@ -37,10 +37,16 @@ EXTRA_TESTS = {'first_order': ['test_plant_and_runner.py', 'test_tools.py'],
                'thesis_experiments': ['test_plant_and_runner.py']}
 
 
+# The stack and the controller first, so a run cut short has measured what matters most.
+PRIORITY = ['core/navigation.py', 'core/pid.py', 'core/kinematics.py', 'core/first_order.py',
+            'core/position_controller.py', 'core/spatial_horizon.py', 'core/vfh.py', 'core/footprint.py',
+            'core/planner.py', 'core/costmap.py', 'vesc/codec.py', 'core/identification.py', 'core/tuning.py']
+
+
 def default_modules():
     core = sorted('core/' + n for n in os.listdir(os.path.join(REPO, 'src', 'omni_nav', 'core'))
                   if n.endswith('.py') and n != '__init__.py')
-    return core + ['vesc/codec.py']
+    return PRIORITY + [m for m in core if m not in PRIORITY]
 
 
 def tests_for(module):

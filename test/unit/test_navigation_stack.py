@@ -1,4 +1,5 @@
 """core.navigation: the one composition of the stack, its presets and its policies."""
+import dataclasses
 import math
 
 import numpy as np
@@ -155,3 +156,101 @@ def test_stack_turns_a_goal_into_controller_set_points_with_the_vfh_limit(mecanu
     assert step.status == CLEAR and stack.controller.status == MOVING
     assert stack.controller.active_waypoint[:2] == pytest.approx((1.0, 0.0), abs=0.03)   # L = 1 m ahead
     assert stack.controller.speed_limit == step.speed_limit_m_s
+
+
+def test_preset_table_in_full(mecanum):
+    thesis, off = nav_params(mecanum, 'thesis'), nav_params(mecanum, 'off')
+    assert thesis.vfh.enabled
+    for nav in (thesis, off):
+        assert nav.planner.footprint_padding_m == 0.0 and nav.planner.footprint == ()
+        assert not (nav.observed_obstacles or nav.line_of_sight or nav.replan_on_blocked)
+    with pytest.raises(ValueError, match='padding'):
+        nav_params(mecanum, 'improved', math.nan)
+    # A large robot: the planner inflates 0.1 m beyond its padded radius, the costmap beyond its own.
+    big = dataclasses.replace(mecanum, footprint=((0.5, 0.5), (-0.5, 0.5), (-0.5, -0.5), (0.5, -0.5)))
+    nav = nav_params(big, 'improved')
+    assert nav.planner.inflation_radius_m == pytest.approx(0.5 + 0.05 + 0.1)
+    assert nav.costmap.inflation_radius_m == pytest.approx(0.5 + 0.1)
+
+
+def test_the_followed_path_ends_where_the_plan_ends_with_the_goal_heading(mecanum):
+    stage = Subgoals(nav_params(mecanum, 'improved'))
+    assert not stage.active
+    bent = [(0.1 * i, 0.02 * i, 0.0) for i in range(21)]            # ends at (2.0, 0.4)
+    stage.start(bent, (2.1, 0.5, 0.7), 0.0)                         # the planner moved a blocked goal
+    assert stage.active and tuple(stage.horizon.goal) == pytest.approx((2.0, 0.4, 0.7))
+    stage.stop()
+    assert not stage.active
+
+
+def test_a_successful_replan_clears_the_failures_and_the_retry_wait(mecanum):
+    nav = nav_params(mecanum, 'improved')
+    stage = Subgoals(nav)
+    stage.start(straight(), (3.0, 0.0, 0.0), 0.0)
+    stage.replan_failed(1.0)
+    assert stage.failures == 1 and stage.horizon.path_time == 1.0
+    assert stage.replanned(straight(), 'off_path', (0.0, 1.5, 0.0), 1.2)
+    assert stage.failures == 0
+    assert stage.step((0.0, 1.5, 0.0), 1.3).replan == 'off_path'   # no wait left over
+
+
+def test_a_rejected_periodic_replan_waits_a_whole_period_again(mecanum):
+    nav = nav_params(mecanum, 'improved', replan_period_s=2.0)
+    stage = Subgoals(nav)
+    stage.start(straight(), (3.0, 0.0, 0.0), 0.0)
+    stage.step((0.0, 0.0, 0.0), 0.1)
+    assert stage.step((0.0, 0.0, 0.0), 2.0).replan == 'periodic'
+    assert not stage.replanned(straight(), 'periodic', (0.0, 0.0, 0.0), 2.0)
+    assert stage.step((0.0, 0.0, 0.0), 3.9).replan is None
+    assert stage.step((0.0, 0.0, 0.0), 4.0).replan == 'periodic'
+
+
+def boxed_stack(mecanum, **changes):
+    """A stack on a free 5 x 3 m map; the robot at (0, 0) heading for (3, 0)."""
+    stack = NavigationStack(nav_params(mecanum, 'improved').with_values(**changes), ControllerParams(),
+                            GridMap(np.zeros((60, 100), dtype=np.int8), 0.05, (-1.0, -1.5, 0.0)))
+    assert stack.set_goal((3.0, 0.0, 0.0), (0.0, 0.0, 0.0), 0.0)
+    return stack
+
+
+def test_stack_counts_replans_and_keeps_the_first_plan(mecanum):
+    stack = boxed_stack(mecanum)
+    first = stack.first_plan
+    stack.on_costmap(free_grid(), 0.0)
+    stack.nav_tick((0.0, 1.0, 0.0), 0.1)                 # 1 m off the path: off_path replan
+    assert stack.replans == 1 and stack.first_plan is first
+    stack.nav_tick((0.0, 1.0, 0.0), 0.2)                 # on the new path: nothing to do
+    assert stack.replans == 1
+
+
+def test_stack_aborts_after_the_failed_replans(mecanum):
+    data = np.zeros((60, 100), dtype=np.int8)
+    data[0, :] = data[-1, :] = 100                       # a corridor 3 m wide
+    stack = NavigationStack(nav_params(mecanum, 'improved').with_values(goal_tolerance_m=0.0),
+                            ControllerParams(), GridMap(data, 0.05, (-1.0, -1.5, 0.0)))
+    assert stack.set_goal((3.0, 0.0, 0.0), (0.0, 0.0, 0.0), 0.0)
+    seen = free_grid()
+    seen.data[:, 90:92] = 100                            # the lidar sees a wall across it at x = 1.5 m
+    period = stack.params.horizon.blocked_replan_period_s   # also the least time before the first
+    for k in range(1, stack.params.horizon.max_replan_failures + 1):
+        assert not stack.aborted
+        stack.on_costmap(seen, k * period)
+        stack.nav_tick((0.0, 0.0, 0.0), 0.1 + k * period)
+    assert stack.aborted and stack.failure.startswith('disconnected')
+    assert stack.controller.status == IDLE
+
+
+def test_stack_holds_on_a_stale_costmap_and_counts_stuck_cycles(mecanum):
+    stack = boxed_stack(mecanum, line_of_sight=False)     # (line of sight would pull the subgoal in)
+    stack.on_costmap(free_grid(), 0.0)
+    assert stack.nav_tick((0.0, 0.0, 0.0), 0.9).status == CLEAR
+    assert stack.nav_tick((0.0, 0.0, 0.0), 1.1).status == HOLD      # 1.1 s old
+    boxed = free_grid()
+    ys, xs = (np.mgrid[0:120, 0:120] + 0.5) * 0.05 - 3.0
+    boxed.data[np.abs(np.hypot(xs, ys) - 0.6) < 0.05] = 100        # a ring the footprint cannot leave
+    stack.on_costmap(boxed, 2.0)
+    for k in range(3):
+        assert stack.nav_tick((0.0, 0.0, 0.0), 2.1 + 0.1 * k).status == STUCK
+    assert stack.stuck_events == 3
+    # The VFH's verdict reaches the horizon: stuck means blocked, so a replan is due.
+    assert stack.subgoals.step((0.0, 0.0, 0.0), 3.5, None, stack.last.status).replan == 'blocked'
