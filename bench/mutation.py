@@ -13,10 +13,12 @@ every survivor with its diff, sorted into:
 - default: a dataclass default changed (a parameter value, not logic);
 - logic: anything else - the ones worth a test, to triage by hand.
 
-Not part of CI (it takes about an hour on 2 cores).  Usage:
-  bench/mutation.py [--modules core/pid.py vesc/codec.py ...] [--out bench/MUTATION.md]
+Not part of CI (it takes one to two hours on 2 cores).  Usage:
+  bench/mutation.py [--modules core/pid.py vesc/codec.py ...] [--merge] [--out bench/MUTATION.md]
+The raw results go to bench/mutation.json; ``--merge`` reruns some modules and keeps the rest.
 """
 import argparse
+import json
 import os
 import re
 import shutil
@@ -114,11 +116,15 @@ def main(argv=None):
     parser.add_argument('--modules', nargs='*', default=None, help='paths under src/omni_nav (default: all)')
     parser.add_argument('--out', default=os.path.join(REPO, 'bench', 'MUTATION.md'))
     parser.add_argument('--mutmut', default=shutil.which('mutmut') or 'mutmut')
+    parser.add_argument('--json', default=os.path.join(REPO, 'bench', 'mutation.json'), help='raw results')
+    parser.add_argument('--merge', action='store_true', help='keep the other modules of --json')
     args = parser.parse_args(argv)
     python = os.path.join(os.path.dirname(args.mutmut), 'python3') if os.path.dirname(args.mutmut) else sys.executable
     modules = args.modules or default_modules()
-    table = []
-    survivors = []
+    results = {}
+    if args.merge and os.path.exists(args.json):
+        with open(args.json) as f:
+            results = json.load(f)
     with tempfile.TemporaryDirectory(prefix='omni_nav_mutation_') as work:
         copy_repo(work)
         for k, module in enumerate(modules, 1):
@@ -127,32 +133,38 @@ def main(argv=None):
             killed = sum(r[1] == 'ok_killed' for r in rows)
             survived = [r for r in rows if r[1] == 'bad_survived']
             other = sum(r[1] in ('bad_timeout', 'ok_suspicious') for r in rows)
-            table.append((module, tests, killed + len(survived) + other, killed + other, len(survived), seconds))
+            diffs = [(line_no + 1, show(work, args.mutmut, mutant_id)) for mutant_id, _, line_no, _ in survived]
+            results[module] = dict(tests=tests, tested=killed + len(survived) + other, caught=killed + other,
+                                   seconds=seconds, survivors=[(n, kind_of(d), d) for n, d in diffs])
             print('[%d/%d] %s: %d mutants, %d survived, %.0f s'
-                  % (k, len(modules), module, table[-1][2], len(survived), seconds), flush=True)
-            for mutant_id, _, line_no, _ in survived:
-                diff = show(work, args.mutmut, mutant_id)
-                survivors.append((module, line_no + 1, kind_of(diff), diff))
-            write_report(args.out, table, survivors, len(modules))      # partial results survive
+                  % (k, len(modules), module, results[module]['tested'], len(survived), seconds), flush=True)
+            with open(args.json, 'w') as f:                          # partial results survive
+                json.dump(results, f, indent=1)
+            write_report(args.out, results)
     print(open(args.out).read())
     return 0
 
 
-def write_report(path, table, survivors, planned):
+def write_report(path, results):
     lines = [header('Mutation run (mutmut 2.4) over core/ and vesc/codec.py')]
-    if len(table) < planned:
-        lines.append('(%d of %d modules so far)\n' % (len(table), planned))
-    lines.append('Timeouts and suspicious mutants (the tests ran much slower) count as caught.\n')
+    missing = [m for m in default_modules() if m not in results]
+    if missing:
+        lines.append('Not run yet: %s.\n' % ', '.join(missing))
+    lines.append('Timeouts and suspicious mutants (the tests ran much slower) count as caught. Each module '
+                 'ran against the unit tests of the commit its row was made at (`--merge` keeps earlier rows).\n')
     lines.append('| module | tests | mutants | caught | survived | score [%] | minutes |')
     lines.append('|---|---|---|---|---|---|---|')
-    for module, tests, tested, caught, survived, seconds in table:
+    ordered = [m for m in default_modules() if m in results] + [m for m in results if m not in default_modules()]
+    for module in ordered:
+        r = results[module]
         lines.append('| %s | %s | %d | %d | %d | %.1f | %.1f |' % (
-            module, ', '.join(tests) or '-', tested, caught, survived,
-            100.0 * caught / tested if tested else float('nan'), seconds / 60))
-    tested = sum(row[2] for row in table)
-    caught = sum(row[3] for row in table)
+            module, ', '.join(r['tests']) or '-', r['tested'], r['caught'], r['tested'] - r['caught'],
+            100.0 * r['caught'] / r['tested'] if r['tested'] else float('nan'), r['seconds'] / 60))
+    tested = sum(r['tested'] for r in results.values())
+    caught = sum(r['caught'] for r in results.values())
     lines.append('\nTotal: %d mutants, %d caught, %d survived: mutation score %.1f %%.\n'
                  % (tested, caught, tested - caught, 100.0 * caught / max(tested, 1)))
+    survivors = [(m, n, kind, d) for m in ordered for n, kind, d in results[m]['survivors']]
     for kind in ('logic', 'default', 'message'):
         chosen = [s for s in survivors if s[2] == kind]
         lines.append('## Survivors: %s (%d)\n' % (kind, len(chosen)))
