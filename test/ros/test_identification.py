@@ -1,5 +1,8 @@
 #!/usr/bin/env python3
-"""rostest end to end: a simulated identification run, recorded to a real bag, gives back the model."""
+"""rostest end to end: a simulated identification run, recorded to a real bag, gives back the model.
+
+The simulator runs in lockstep with identification_run's 60 Hz commands, and the bag takes each
+command at the time it was sent, so a loaded machine gives the same data as an idle one."""
 import os
 import re
 import tempfile
@@ -9,7 +12,7 @@ import unittest
 import rosbag
 import rospy
 import rostest
-from geometry_msgs.msg import PoseStamped, Twist
+from geometry_msgs.msg import PoseStamped, TwistStamped
 from std_msgs.msg import Bool
 
 from omni_nav.core.robot import load_robot
@@ -32,7 +35,13 @@ class Identification(unittest.TestCase):
                         bag.write(topic, msg, msg.header.stamp if hasattr(msg, 'header') else rospy.Time.now())
             return write
         rospy.Subscriber('/pose', PoseStamped, record('/pose'))
-        rospy.Subscriber('/cmd_vel', Twist, record('/cmd_vel'))
+
+        def record_command(msg):
+            # Stamped where it was made: a receive time would add this process's delay to the lag.
+            with lock:
+                if not done:
+                    bag.write('/cmd_vel', msg.twist, msg.header.stamp)
+        rospy.Subscriber('identification_run/command', TwistStamped, record_command)
         rospy.Subscriber('identification_run/done', Bool, lambda m: done.append(m.data))
         self.assertTrue(wait_for_clock())
         self.assertTrue(wait_until(lambda: done, 200.0), 'identification run did not finish')

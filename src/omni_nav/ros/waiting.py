@@ -25,8 +25,41 @@ def wait_for_clock(timeout_s=20.0):
     return rospy.get_time() > 0.0
 
 
-def sleep_to_multiple(period_s):
-    """Sleep (ROS time) to the next multiple of ``period_s``: a loop that calls this ticks at
-    k * period, in phase with the simulator's and the headless runner's clocks."""
-    now = rospy.get_time()
-    rospy.sleep((math.floor(now / period_s + 1e-9) + 1) * period_s - now)
+class Ticker:
+    """A loop's clock: tick k at k * period of ROS time, in phase with the simulator's and the
+    headless runner's clocks.
+
+    After tick k it waits for tick k + 1 even when the clock is there already: a simulator in
+    lockstep holds its clock at a tick until that tick's message arrives, so "the next
+    multiple after now" would skip it.  A loop more than a period late picks up at the
+    current tick.  The wake-up time is absolute (a relative rospy.sleep counts from when it
+    reads the clock), and the clock is read under the lock its updates notify under, so no
+    update is missed.
+    """
+
+    def __init__(self, period_s):
+        self.period = float(period_s)
+        self.next = None
+
+    def sleep(self):
+        """Sleep to the next tick; return its time [s]."""
+        now = rospy.get_time()
+        if self.next is None:
+            self.next = (math.floor(now / self.period + 1e-9) + 1) * self.period
+        elif now - self.next > self.period or now < self.next - 2 * self.period:
+            self.next = math.ceil(now / self.period - 1e-9) * self.period   # late, or time jumped
+        target, self.next = self.next, self.next + self.period
+        if rospy.rostime.is_wallclock():
+            rospy.sleep(target - now)
+            return target
+        deadline = rospy.Time.from_sec(target)
+        cond = rospy.rostime.get_rostime_cond()
+        with cond:
+            while not rospy.is_shutdown():
+                current = rospy.rostime.get_rostime()
+                if current >= deadline:
+                    return target
+                if current.to_sec() < now:
+                    raise rospy.ROSTimeMovedBackwardsException(now - current.to_sec())
+                cond.wait(0.5)
+        raise rospy.ROSInterruptException('ROS shutdown request')

@@ -18,19 +18,26 @@ does) and run ``estimate_model`` on the bag.
 | ~pose_wait, ~max_retries | 5.0, 3 | stale pose: wait for it this long [s]; repeat a step at most this often |
 
 Topics: subscribes ``pose`` (to turn the world-frame step into base_link
-commands); publishes ``cmd_vel`` and ``~done`` (std_msgs/Bool, latched, at the end).  When the pose goes
-stale for 0.2 s it stops (zero command), waits up to ``~pose_wait`` (5 s) for poses to return and
-repeats the interrupted step after a rest (its data would be cut short); a pose that does not
-return, or ``~max_retries`` (3) interrupted steps, stop the run with a non-zero exit.
+commands); publishes ``cmd_vel``, ``~command`` (the same, TwistStamped with the
+time it was sent: record this one where the bag's receive times would add
+transport delay) and ``~done`` (std_msgs/Bool, latched, at the end).  Commands
+go out at multiples of 1/60 s (every second mocap sample).  When the pose goes
+stale for 0.2 s it stops (zero command), waits up to ``~pose_wait`` (5 s) for
+poses to return and repeats the interrupted step after a rest (its data would
+be cut short); a pose that does not return, or ``~max_retries`` (3)
+interrupted steps, stop the run with a non-zero exit.
 """
 import rospy
-from geometry_msgs.msg import PoseStamped, Twist
+from geometry_msgs.msg import PoseStamped, Twist, TwistStamped
 from std_msgs.msg import Bool
 
 from omni_nav.core.geometry import world_to_body
 from omni_nav.ros import conversions as conv
 from omni_nav.ros.params import get_float
-from omni_nav.ros.waiting import wait_until
+from omni_nav.ros.waiting import Ticker, wait_until
+
+
+COMMAND_RATE_HZ = 60.0    # a divisor of the mocap rate (120 Hz): each change falls on a pose sample
 
 
 class IdentificationRun:
@@ -46,9 +53,19 @@ class IdentificationRun:
         self.pose_wait = get_float('pose_wait', 5.0, minimum=0.1)
         self.retries = int(rospy.get_param('~max_retries', 3))
         self.pose = self.pose_time = None
-        self.pub = rospy.Publisher('cmd_vel', Twist, queue_size=10)
+        self.pub = rospy.Publisher('cmd_vel', Twist, queue_size=10, tcp_nodelay=True)
+        self.stamped_pub = rospy.Publisher('~command', TwistStamped, queue_size=10)
+        self.ticker = Ticker(1.0 / COMMAND_RATE_HZ)
         self.done_pub = rospy.Publisher('~done', Bool, queue_size=1, latch=True)
         rospy.Subscriber('pose', PoseStamped, self.on_pose, queue_size=10)
+
+    def command(self, twist):
+        """cmd_vel, and the same twist stamped with the time it was sent (for a bag)."""
+        self.pub.publish(twist)
+        stamped = TwistStamped(twist=twist)
+        stamped.header.stamp = rospy.Time.now()
+        stamped.header.frame_id = 'base_link'
+        self.stamped_pub.publish(stamped)
 
     def on_pose(self, msg):
         _, pose = conv.pose2d_from_msg(msg)
@@ -60,14 +77,13 @@ class IdentificationRun:
 
     def hold(self, world_twist, duration):
         """Command ``world_twist`` for ``duration``; False (robot stopped) if the pose went stale."""
-        rate = rospy.Rate(50.0)
         end = rospy.get_time() + duration
         while not rospy.is_shutdown() and rospy.get_time() < end:
             if not self.fresh():
                 self.pub.publish(Twist())
                 return False
-            self.pub.publish(conv.twist_msg(world_to_body(world_twist, self.pose.theta)))
-            rate.sleep()
+            self.command(conv.twist_msg(world_to_body(world_twist, self.pose.theta)))
+            self.ticker.sleep()                          # on the simulator's lockstep ticks
         return True
 
     def step(self, world_twist, duration):

@@ -54,7 +54,7 @@ class LocalCostmapNode:
         self.base_frame = rospy.get_param('~base_frame', 'base_link')
         self.lock = threading.Lock()
         self.stamp = None
-        self.pub = rospy.Publisher('local_costmap', OccupancyGrid, queue_size=1)
+        self.pub = rospy.Publisher('local_costmap', OccupancyGrid, queue_size=1, tcp_nodelay=True)
         rospy.Subscriber('scan', LaserScan, self.on_scan, queue_size=1)
         if rospy.get_param('~static_layer', True):
             rospy.Subscriber('map', OccupancyGrid, self.on_map, queue_size=1)

@@ -40,7 +40,7 @@ from omni_nav.core.position_controller import MOVING, ControllerParams, Position
 from omni_nav.core.robot import load_robot
 from omni_nav.ros import conversions as conv
 from omni_nav.ros.params import get_float, run_node
-from omni_nav.ros.waiting import sleep_to_multiple
+from omni_nav.ros.waiting import Ticker
 
 STALE = 'stale_pose'
 AXES = ('x', 'y', 'theta')
@@ -87,7 +87,7 @@ class PidControllerNode:
         self.last_tick = None
         self.status = None
         self.controller = PositionController(ControllerParams(kp=robot.kp, ki=robot.ki, kd=robot.kd))
-        self.cmd_pub = rospy.Publisher('cmd_vel', conv.Twist, queue_size=10)
+        self.cmd_pub = rospy.Publisher('cmd_vel', conv.Twist, queue_size=10, tcp_nodelay=True)
         self.status_pub = rospy.Publisher('~status', String, queue_size=1, latch=True)
         self.target_pub = rospy.Publisher('~target', PoseStamped, queue_size=10, latch=True)
         self.target = None
@@ -114,9 +114,10 @@ class PidControllerNode:
     def control_loop(self):
         """The control timer of section 5.1.2, ticking at multiples of the period (ROS time), in
         phase with the simulator's clock and the headless runner."""
+        ticker = Ticker(self.period)
         while not rospy.is_shutdown():
             try:
-                sleep_to_multiple(self.period)
+                ticker.sleep()
                 self.on_timer(None)
             except rospy.ROSTimeMovedBackwardsException:
                 self.last_tick = None                   # the simulation restarted

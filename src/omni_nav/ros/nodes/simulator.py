@@ -129,13 +129,13 @@ class SimulatorNode:
         self.lock = threading.Lock()
         self.cmd = np.zeros(3)
         self.cmd_elapsed = 0.0    # simulated seconds since the last cmd_vel
-        self.pose_pub = rospy.Publisher('pose', PoseStamped, queue_size=10)
+        self.pose_pub = rospy.Publisher('pose', PoseStamped, queue_size=10, tcp_nodelay=True)
         self.scan_pub = rospy.Publisher('scan', LaserScan, queue_size=2)
         self.truth_pub = rospy.Publisher('~ground_truth', Odometry, queue_size=10)
         self.collision_pub = rospy.Publisher('~collision', Bool, queue_size=1, latch=True)
         self.collision_pub.publish(Bool(data=False))
         self.collision_published = False
-        self.clock_pub = rospy.Publisher('/clock', Clock, queue_size=10) if self.sim_time else None
+        self.clock_pub = rospy.Publisher('/clock', Clock, queue_size=10, tcp_nodelay=True) if self.sim_time else None
         self.tf = tf2_ros.TransformBroadcaster()
         self.static_tf = tf2_ros.StaticTransformBroadcaster()
         lx, ly, lz, lyaw = robot.laser_pose

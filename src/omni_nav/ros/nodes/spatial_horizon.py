@@ -47,7 +47,7 @@ from omni_nav.core.spatial_horizon import HorizonParams
 from omni_nav.ros import conversions as conv
 from omni_nav.ros.frames import FrameError, FrameTransformer
 from omni_nav.ros.params import get_float, run_node, stack_params_from_ros
-from omni_nav.ros.waiting import sleep_to_multiple, wait_until
+from omni_nav.ros.waiting import Ticker, wait_until
 
 CONFIG_KEYS = ('lookahead_m', 'mode', 'subgoal_orientation', 'subgoal_reached_m', 'xy_tolerance_m',
                'yaw_tolerance_rad', 'max_path_deviation_m', 'progress_timeout_s', 'replan_period_s',
@@ -87,7 +87,7 @@ class SpatialHorizonNode:
         self.reconfigure = Server(SpatialHorizonConfig, self.on_reconfigure)
         service = rospy.get_param('~make_plan_service', 'move_base/make_plan')
         self.make_plan = rospy.ServiceProxy(service, GetPlan)
-        self.subgoal_pub = rospy.Publisher('subgoal', PoseStamped, queue_size=1)
+        self.subgoal_pub = rospy.Publisher('subgoal', PoseStamped, queue_size=1, tcp_nodelay=True)
         self.plan_pub = rospy.Publisher('~global_plan', Path, queue_size=1, latch=True)
         self.status_pub = rospy.Publisher('~status', String, queue_size=1, latch=True)
         self.action_goal_pub = rospy.Publisher('move_base/goal', MoveBaseActionGoal, queue_size=1)
@@ -220,8 +220,8 @@ class SpatialHorizonNode:
             if rospy.get_time() - start_time > 5.0:
                 raise GoalAborted('no robot pose on %s' % rospy.resolve_name('pose'))
             rate.sleep()
-        period = 1.0 / self.rate
-        sleep_to_multiple(period)         # plan and follow on the horizon's ticks (k / rate)
+        ticker = Ticker(1.0 / self.rate)
+        ticker.sleep()                    # plan and follow on the horizon's ticks (k / rate)
         path, why = self.plan(goal)
         if path is None:
             raise GoalAborted(why)
@@ -249,7 +249,7 @@ class SpatialHorizonNode:
                     return 'succeeded', 'goal reached'
                 if step.replan is not None:
                     self.replan(goal, step.replan, pose)
-            sleep_to_multiple(period)
+            ticker.sleep()
         return 'aborted', 'shutting down'
 
     def replan(self, goal, reason, pose):

@@ -87,8 +87,8 @@ class VfhNode:
         self.subgoal_time = None
         self.pose = self.pose_stamp = None
         self.status = None
-        self.setpoint_pub = rospy.Publisher('setpoint', PoseStamped, queue_size=1)
-        self.speed_limit_pub = rospy.Publisher('~speed_limit', Float64, queue_size=1)
+        self.setpoint_pub = rospy.Publisher('setpoint', PoseStamped, queue_size=1, tcp_nodelay=True)
+        self.speed_limit_pub = rospy.Publisher('~speed_limit', Float64, queue_size=1, tcp_nodelay=True)
         self.status_pub = rospy.Publisher('~status', String, queue_size=1, latch=True)
         self.rays_pub = rospy.Publisher('~rays', MarkerArray, queue_size=1)
         topic = rospy.get_param('~costmap_topic', 'local_costmap')
