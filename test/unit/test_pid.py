@@ -100,3 +100,21 @@ def test_integral_zone_stops_integration_far_from_the_setpoint():
     for _ in range(10):
         pid.compute(0.05, 0.01)
     assert pid.i_term > 0.0
+
+
+def test_back_calculation_settles_where_integration_and_tracking_balance():
+    """PI (kp 1, ki 1: Tt = Ti = kp / ki = 1 s) held in saturation at 0.5 by a constant error 1:
+    the integrator stops where ki e = (raw - 0.5) / Tt, i.e. raw = 1.5 and the integral 0.5
+    (without back-calculation it would grow without bound)."""
+    pid = PID(PIDGains(kp=1.0, ki=1.0, kd=0.0, output_limit=0.5))
+    for _ in range(3000):
+        assert pid.update(1.0, 0.01) == 0.5
+    # Each sample integrates ki e dt = 0.01 and tracking takes exactly that back.
+    assert pid.i_term == pytest.approx(0.49, abs=1e-6)
+    assert pid.compute(1.0, 0.01) == pytest.approx(1.5, abs=1e-6)
+
+
+def test_zero_gains_and_a_small_derivative_filter_are_valid():
+    PIDGains(kp=0.0, ki=0.0, kd=0.0).validate()          # an axis left uncontrolled
+    PIDGains(kp=0.5, ki=0.0, kd=0.0).validate()
+    PIDGains(kp=1.0, ki=0.0, kd=0.1, n_filter=0.5).validate()
