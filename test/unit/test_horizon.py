@@ -102,3 +102,53 @@ def test_goal_reached_uses_both_tolerances():
 def test_bad_params(bad):
     with pytest.raises(ValueError):
         HorizonParams(**bad).validate()
+
+
+def test_circle_exit_is_the_exact_intersection_off_the_path():
+    points = np.array([(0.1 * i, 0.0) for i in range(31)])
+    x, y, j = circle_exit(points, (0.05, 0.3), 1.0, 0)
+    assert (x, y) == pytest.approx((0.05 + math.sqrt(1.0 - 0.09), 0.0), abs=1e-12)
+    assert points[j - 1, 0] < x <= points[j, 0]
+    assert circle_exit(points, (0.05, 0.3), 5.0, 0) is None          # the whole path inside
+    # Already outside at the start point: that point itself.
+    assert circle_exit(points, (-2.0, 0.0), 1.0, 0) == (0.0, 0.0, 0)
+
+
+def test_nearest_index_measures_both_coordinates():
+    from omni_nav.core.spatial_horizon import nearest_index
+    points = np.array([(0.0, 0.1 * i) for i in range(11)])              # along y
+    assert nearest_index(points, (0.3, 0.72)) == 7
+    assert nearest_index(points, (0.3, 0.72), start=8) == 8
+    assert nearest_index(points, (0.3, 0.0), start=2, window=3) == 2
+
+
+class FakeSight:
+    """Line of sight on a strip x in [x0, x1] that blocks everything (a wall across a path on y = 0)."""
+
+    def __init__(self, x0, x1):
+        self.x0, self.x1 = x0, x1
+
+    def clear(self, a, b):
+        lo, hi = sorted((a[0], b[0]))
+        return hi < self.x0 or lo > self.x1
+
+    def first_blocked(self, points):
+        hits = [i for i, (x, _) in enumerate(points) if self.x0 <= x <= self.x1]
+        return hits[0] if hits else None
+
+
+@pytest.mark.parametrize('wall_x,blocked', [(0.2, False), (1.0, True), (1.9, True), (2.3, False)])
+def test_path_blocked_looks_from_0_3_m_to_2_l_ahead(wall_x, blocked):
+    h = SpatialHorizon(HorizonParams(lookahead_m=1.0))
+    h.set_path([(0.05 * i, 0.0, 0.0) for i in range(101)], (5.0, 0.0, 0.0), 0.0)
+    h.update((0.0, 0.0, 0.0), 0.0, FakeSight(wall_x - 0.02, wall_x + 0.02))
+    assert h.path_blocked is blocked
+
+
+def test_a_hidden_subgoal_is_pulled_back_to_the_farthest_visible_path_point():
+    h = SpatialHorizon(HorizonParams(lookahead_m=1.5))
+    path = [(0.05 * i, 0.02 * i, 0.0) for i in range(61)]
+    h.set_path(path, (3.0, 1.2, 0.0), 0.0)
+    sub = h.update((0.0, 0.0, 0.0), 0.0, FakeSight(0.93, 5.0))
+    assert sub[:2] == pytest.approx(path[18][:2])                       # x = 0.90, the last one seen
+    assert h.update((0.0, 0.0, 0.0), 0.1)[0] > 1.3                     # no wall: at L again
