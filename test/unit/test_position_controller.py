@@ -142,3 +142,30 @@ def test_non_finite_input_is_refused(bad):
         ctrl.update(bad, 0.01)
     with pytest.raises(ValueError):
         ctrl.set_goal(bad)
+
+
+def test_angular_and_linear_limits_apply_to_their_own_axes():
+    c = PositionController(ControllerParams(kp=(5.0, 5.0, 5.0), max_linear_m_s=1.2, max_angular_rad_s=0.4))
+    c.set_goal((3.0, 0.0, 2.0))
+    out = c.update((0.0, 0.0, 0.0), 0.01)
+    assert math.hypot(*out.cmd_world[:2]) == pytest.approx(1.2)
+    assert out.cmd_world[2] == pytest.approx(0.4)
+
+
+def test_a_reached_goal_sent_again_stays_reached_and_a_new_one_restarts_fresh():
+    c = PositionController(ControllerParams(kp=(1.0,) * 3, ki=(1.0,) * 3))
+    c.set_goal((0.0, 0.0, 0.0))
+    assert c.update((0.0, 0.0, 0.0), 0.01).status == REACHED
+    c.set_goal((0.0, 0.0, 0.0))
+    assert c.status == REACHED and c.update((0.0, 0.0, 0.0), 0.01).status == REACHED
+    c.set_goal((1.0, 0.0, 0.0))
+    assert c.status == MOVING
+    for _ in range(50):
+        c.update((0.0, 0.0, 0.0), 0.01)
+    integral = c.pids[0].i_term
+    assert integral > 0
+    c.set_goal((1.0, 0.1, 0.0))                          # a moving set-point keeps the integrators
+    assert c.pids[0].i_term == integral
+    c.stop()
+    c.set_goal((1.0, 0.1, 0.0))                          # from idle: they start from zero
+    assert c.pids[0].i_term == 0.0
