@@ -125,6 +125,8 @@ def main(argv=None):
     if args.merge and os.path.exists(args.json):
         with open(args.json) as f:
             results = json.load(f)
+    commit = subprocess.run(['git', 'rev-parse', '--short', 'HEAD'], cwd=REPO, capture_output=True,
+                            text=True, check=False).stdout.strip()
     with tempfile.TemporaryDirectory(prefix='omni_nav_mutation_') as work:
         copy_repo(work)
         for k, module in enumerate(modules, 1):
@@ -135,7 +137,8 @@ def main(argv=None):
             other = sum(r[1] in ('bad_timeout', 'ok_suspicious') for r in rows)
             diffs = [(line_no + 1, show(work, args.mutmut, mutant_id)) for mutant_id, _, line_no, _ in survived]
             results[module] = dict(tests=tests, tested=killed + len(survived) + other, caught=killed + other,
-                                   seconds=seconds, survivors=[(n, kind_of(d), d) for n, d in diffs])
+                                   seconds=seconds, commit=commit,
+                                   survivors=[(n, kind_of(d), d) for n, d in diffs])
             print('[%d/%d] %s: %d mutants, %d survived, %.0f s'
                   % (k, len(modules), module, results[module]['tested'], len(survived), seconds), flush=True)
             with open(args.json, 'w') as f:                          # partial results survive
@@ -151,14 +154,15 @@ def write_report(path, results):
     if missing:
         lines.append('Not run yet: %s.\n' % ', '.join(missing))
     lines.append('Timeouts and suspicious mutants (the tests ran much slower) count as caught. Each module '
-                 'ran against the unit tests of the commit its row was made at (`--merge` keeps earlier rows).\n')
-    lines.append('| module | tests | mutants | caught | survived | score [%] | minutes |')
-    lines.append('|---|---|---|---|---|---|---|')
+                 'ran against the unit tests of the commit in its row (`--merge` keeps earlier rows).\n')
+    lines.append('| module | tests | tests at | mutants | caught | survived | score [%] | minutes |')
+    lines.append('|---|---|---|---|---|---|---|---|')
     ordered = [m for m in default_modules() if m in results] + [m for m in results if m not in default_modules()]
     for module in ordered:
         r = results[module]
-        lines.append('| %s | %s | %d | %d | %d | %.1f | %.1f |' % (
-            module, ', '.join(r['tests']) or '-', r['tested'], r['caught'], r['tested'] - r['caught'],
+        lines.append('| %s | %s | %s | %d | %d | %d | %.1f | %.1f |' % (
+            module, ', '.join(r['tests']) or '-', r.get('commit', '?'), r['tested'], r['caught'],
+            r['tested'] - r['caught'],
             100.0 * r['caught'] / r['tested'] if r['tested'] else float('nan'), r['seconds'] / 60))
     tested = sum(r['tested'] for r in results.values())
     caught = sum(r['caught'] for r in results.values())

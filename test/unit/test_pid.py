@@ -118,3 +118,13 @@ def test_zero_gains_and_a_small_derivative_filter_are_valid():
     PIDGains(kp=0.0, ki=0.0, kd=0.0).validate()          # an axis left uncontrolled
     PIDGains(kp=0.5, ki=0.0, kd=0.0).validate()
     PIDGains(kp=1.0, ki=0.0, kd=0.1, n_filter=0.5).validate()
+
+
+def test_reset_integral_empties_only_the_integrator():
+    pid = PID(PIDGains(kp=1.0, ki=1.0, kd=0.1))
+    for _ in range(10):
+        pid.compute(0.5, 0.01)
+    d_term = pid.d_term
+    pid.reset_integral()
+    assert pid.i_term == 0.0 and pid.d_term == d_term
+    assert pid.compute(0.5, 0.01, integrate=False) == pytest.approx(0.5 + pid.d_term)
