@@ -1,5 +1,6 @@
 """Identification, tuning and report tools on synthetic data; bad input."""
 import math
+import re
 
 import numpy as np
 import pytest
@@ -224,3 +225,35 @@ def test_run_scenarios_cli(tmp_path, capsys):
     path.write_text('scenarios:\n  - {name: bad, robot: tricycle}\n')
     assert run_scenarios.main([str(path)]) == 2
     assert 'tricycle' in capsys.readouterr().err
+
+
+def test_estimate_model_reads_stamped_commands_from_a_bag(tmp_path, capsys):
+    """identification_run's ~command (TwistStamped): the commands at the time they were sent."""
+    import rosbag
+    import rospy
+    from geometry_msgs.msg import PoseStamped, TwistStamped
+
+    from omni_nav.core.geometry import quaternion_from_yaw
+    t, u, pose = synthetic_steps(seed=3)
+    path = str(tmp_path / 'steps.bag')
+    with rosbag.Bag(path, 'w') as bag:
+        for ti, ui, pi in zip(t, u, pose):
+            stamp = rospy.Time.from_sec(100.0 + ti)
+            p = PoseStamped()
+            p.header.stamp, p.header.frame_id = stamp, 'map'
+            p.pose.position.x, p.pose.position.y = pi[0], pi[1]
+            (p.pose.orientation.x, p.pose.orientation.y, p.pose.orientation.z,
+             p.pose.orientation.w) = quaternion_from_yaw(pi[2])
+            bag.write('/pose', p, stamp)
+            c = TwistStamped()
+            c.header.stamp = stamp
+            c.twist.linear.x, c.twist.linear.y, c.twist.angular.z = world_to_body(ui, pi[2])
+            bag.write('/identification_run/command', c, stamp + rospy.Duration(0.05))   # received late
+    out_yaml = str(tmp_path / 'model.yaml')
+    assert estimate_model.main([path, '--cmd-topic', '/identification_run/command', '--yaml', out_yaml]) == 0
+    text = open(out_yaml).read()
+    k = [float(v) for v in re.search(r'k: \[([^\]]*)\]', text).group(1).split(',')]
+    tau = [float(v) for v in re.search(r'tau: \[([^\]]*)\]', text).group(1).split(',')]
+    for axis, name in enumerate(('x', 'y', 'theta')):
+        assert k[axis] == pytest.approx(TRUE[name][0], rel=0.05)
+        assert tau[axis] == pytest.approx(TRUE[name][1], rel=0.05)

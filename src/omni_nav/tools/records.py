@@ -62,7 +62,8 @@ def read_bag(path, pose_topic='/pose', cmd_topic='/cmd_vel', setpoint_topic='/se
             t = msg.header.stamp.to_sec() if hasattr(msg, 'header') and msg.header.stamp.to_sec() > 0 \
                 else stamp.to_sec()
             if topic == cmd_topic:
-                value = (msg.linear.x, msg.linear.y, msg.angular.z)
+                twist = msg.twist if hasattr(msg, 'twist') else msg       # Twist or TwistStamped
+                value = (twist.linear.x, twist.linear.y, twist.angular.z)
             else:
                 value = _pose_of(msg)
             series[topic][0].append(t)
