@@ -216,6 +216,7 @@ def boxed_stack(mecanum, **changes):
 def test_stack_counts_replans_and_keeps_the_first_plan(mecanum):
     stack = boxed_stack(mecanum)
     first = stack.first_plan
+    assert len(first) > 50 and first[0][:2] == (0.0, 0.0) and first[-1][:2] == (3.0, 0.0)
     stack.on_costmap(free_grid(), 0.0)
     stack.nav_tick((0.0, 1.0, 0.0), 0.1)                 # 1 m off the path: off_path replan
     assert stack.replans == 1 and stack.first_plan is first
@@ -254,3 +255,14 @@ def test_stack_holds_on_a_stale_costmap_and_counts_stuck_cycles(mecanum):
     assert stack.stuck_events == 3
     # The VFH's verdict reaches the horizon: stuck means blocked, so a replan is due.
     assert stack.subgoals.step((0.0, 0.0, 0.0), 3.5, None, stack.last.status).replan == 'blocked'
+
+
+def test_a_vfh_detour_asks_the_horizon_for_a_replan_on_the_next_tick(mecanum):
+    stack = boxed_stack(mecanum, line_of_sight=False)     # only the VFH can say the way is blocked
+    seen = free_grid()
+    seen.data[54:66, 71:74] = 100                       # a post across the path, 0.55 m ahead
+    for k in range(11):
+        stack.on_costmap(seen, 0.1 * k)
+        step = stack.nav_tick((0.0, 0.0, 0.0), 0.1 + 0.1 * k)
+        assert step.status == DETOUR
+    assert stack.replans == 1                           # at 1.1 s: blocked_replan_period after the plan
