@@ -105,13 +105,17 @@ def test_bad_params(bad):
 
 
 def test_circle_exit_is_the_exact_intersection_off_the_path():
-    points = np.array([(0.1 * i, 0.0) for i in range(31)])
-    x, y, j = circle_exit(points, (0.05, 0.3), 1.0, 0)
-    assert (x, y) == pytest.approx((0.05 + math.sqrt(1.0 - 0.09), 0.0), abs=1e-12)
+    points = np.array([(0.1 * i, 1.0) for i in range(31)])
+    x, y, j = circle_exit(points, (0.05, 1.3), 1.0, 0)
+    assert (x, y) == pytest.approx((0.05 + math.sqrt(1.0 - 0.09), 1.0), abs=1e-12)
     assert points[j - 1, 0] < x <= points[j, 0]
-    assert circle_exit(points, (0.05, 0.3), 5.0, 0) is None          # the whole path inside
+    assert circle_exit(points, (0.05, 1.3), 5.0, 0) is None          # the whole path inside
+    # On a bend: the segment that leaves the circle, solved exactly (|a + t (b - a)| = 1.2).
+    bent = np.array([(0.0, 0.0), (0.5, 0.0), (1.0, 0.0), (1.5, 0.5), (2.0, 1.0)])
+    t = -1.0 + math.sqrt(1.0 + 0.88)
+    assert circle_exit(bent, (0.0, 0.0), 1.2, 0) == pytest.approx((1.0 + 0.5 * t, 0.5 * t, 3), abs=1e-12)
     # Already outside at the start point: that point itself.
-    assert circle_exit(points, (-2.0, 0.0), 1.0, 0) == (0.0, 0.0, 0)
+    assert circle_exit(bent + (0.5, 0.2), (-2.0, 0.0), 1.0, 0) == (0.5, 0.2, 0)
 
 
 def test_nearest_index_measures_both_coordinates():
