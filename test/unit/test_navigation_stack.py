@@ -8,7 +8,7 @@ import pytest
 from omni_nav.core.grid_map import GridMap
 from omni_nav.core.navigation import (DISABLED, HOLD, PRESETS, NavigationStack, Obstacles, Planning, Subgoals,
                                       nav_params)
-from omni_nav.core.planner import Plan, PlanningError
+from omni_nav.core.planner import PlanningError
 from omni_nav.core.position_controller import IDLE, MOVING, REACHED, ControllerParams
 from omni_nav.core.robot import load_robot
 from omni_nav.core.vfh import CLEAR, DETOUR, STUCK
@@ -96,10 +96,8 @@ def test_a_periodic_replan_replaces_the_path_only_when_clearly_shorter(mecanum):
     stage = Subgoals(nav_params(mecanum, 'improved'))
     stage.start(straight(), (3.0, 0.0, 0.0), 0.0)
     stage.step((0.0, 0.0, 0.0), 0.1)
-    longer = Plan(straight(), 3.0, (3.0, 0.0, 0.0), False, 0)
-    assert not stage.replanned(longer, 'periodic', (0.0, 0.0, 0.0), 1.0)
-    shorter = Plan(straight(2.0, 41), 2.0, (2.0, 0.0, 0.0), False, 0)
-    assert stage.replanned(shorter, 'periodic', (0.0, 0.0, 0.0), 1.0)
+    assert not stage.replanned(straight(), 'periodic', (0.0, 0.0, 0.0), 1.0)        # 3 m: no shorter
+    assert stage.replanned(straight(2.0, 41), 'periodic', (0.0, 0.0, 0.0), 1.0)     # 2 m: clearly shorter
     assert stage.horizon.goal[:2] == (2.0, 0.0)            # the plan's end is the goal now
 
 

@@ -156,15 +156,14 @@ class Subgoals:
     def active(self):
         return self.goal is not None and self.horizon.points is not None
 
-    def start(self, plan, goal, now):
-        """Follow ``plan`` (a Plan, or a list of poses) to ``goal`` (x, y, yaw)."""
+    def start(self, poses, goal, now):
+        """Follow the planned ``poses`` [(x, y, yaw)] to ``goal`` (x, y, yaw)."""
         self.goal = tuple(goal)
         self.failures = 0
         self.retry_at = -math.inf
-        self._adopt(plan, now)
+        self._adopt(poses, now)
 
-    def _adopt(self, plan, now):
-        poses = plan.poses if hasattr(plan, 'poses') else list(plan)
+    def _adopt(self, poses, now):
         # The path's end is the goal: the planner may have moved a blocked goal within its tolerance.
         self.horizon.set_path(poses, (poses[-1][0], poses[-1][1], self.goal[2]), now)
 
@@ -181,13 +180,12 @@ class Subgoals:
         reason = self.horizon.replan_reason(pose, now, blocked) if now >= self.retry_at - TIME_EPS else None
         return SubgoalStep(subgoal, reason)
 
-    def replanned(self, plan, reason, pose, now):
-        """A replan for ``reason`` succeeded: adopt it unless the horizon keeps the old path."""
+    def replanned(self, poses, reason, pose, now):
+        """A replan (``poses``) for ``reason`` succeeded: adopt it unless the horizon keeps the old path."""
         self.failures = 0
         self.retry_at = -math.inf
-        if self.horizon.accept_replan(reason, plan.length_m if hasattr(plan, 'length_m') else
-                                      path_length(plan), pose):
-            self._adopt(plan, now)
+        if self.horizon.accept_replan(reason, path_length(poses), pose):
+            self._adopt(poses, now)
             return True
         self.horizon.path_time = now
         return False
@@ -279,7 +277,7 @@ class NavigationStack:
         if plan is None:
             self.abort()
             return False
-        self.subgoals.start(plan, goal, now)
+        self.subgoals.start(plan.poses, goal, now)
         if self.first_plan is None:
             self.first_plan = plan.poses
         return True
@@ -307,7 +305,7 @@ class NavigationStack:
                     self.abort()
                     return None
             else:
-                self.replans += self.subgoals.replanned(plan, step.replan, pose, now)
+                self.replans += self.subgoals.replanned(plan.poses, step.replan, pose, now)
         self.controller.set_goal(self.last.setpoint)
         return self.last
 

@@ -46,6 +46,7 @@ class ControllerParams:
     yaw_tolerance_rad: float = 0.05        # waypoint reached [rad]
     navigation_mode: str = 'omni'          # 'omni' or 'differential'
     switch_distance_m: float = 0.3         # differential -> omni distance [m]
+    pose_timeout_s: float = 0.05           # the host commands zero once the newest pose is older [s]
 
     def validate(self):
         """Return self, or raise ValueError naming the first bad value."""
@@ -54,7 +55,8 @@ class ControllerParams:
                 raise ValueError('%s needs three values (x, y, theta)' % name)
         for axis in range(3):
             self.gains(axis).validate()
-        positive = ('max_linear_m_s', 'max_angular_rad_s', 'xy_tolerance_m', 'yaw_tolerance_rad')
+        positive = ('max_linear_m_s', 'max_angular_rad_s', 'xy_tolerance_m', 'yaw_tolerance_rad',
+                    'pose_timeout_s')
         for name in positive:
             value = getattr(self, name)
             if not (math.isfinite(value) and value > 0):

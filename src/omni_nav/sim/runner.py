@@ -17,14 +17,13 @@ import numpy as np
 
 from omni_nav.core.local_costmap import LocalCostmap
 from omni_nav.core.navigation import NavigationStack, NavParams
-from omni_nav.core.position_controller import ControllerParams, PositionController
+from omni_nav.core.position_controller import REACHED, ControllerParams, PositionController
 from omni_nav.sim.faults import DelayLine, Faults
 from omni_nav.sim.simulation import Simulation
 
 CONTROL_RATE_HZ = 100.0
 MOCAP_RATE_HZ = 120.0
 NAV_RATE_HZ = 10.0
-CONTROL_POSE_TIMEOUT_S = 0.05      # pid_controller's ~pose_timeout (thesis: stop after 50 ms)
 
 
 @dataclass
@@ -146,7 +145,7 @@ class _Host:
         self.stack.nav_tick(self.pose, now)
 
     def on_control_tick(self, now, dt):
-        if self.pose is None or now - self.pose_time > CONTROL_POSE_TIMEOUT_S:
+        if self.pose is None or now - self.pose_time > self.controller.params.pose_timeout_s:
             return np.zeros(3), None
         out = self.controller.update(self.pose, dt)
         return out.cmd_body, out
@@ -155,7 +154,7 @@ class _Host:
         if out is None:
             return False
         if self.stack is None:
-            return out.status == 'reached'
+            return out.status == REACHED
         return self.stack.reached(self.pose)
 
     def result_fields(self):

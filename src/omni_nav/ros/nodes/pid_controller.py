@@ -77,7 +77,7 @@ class PidControllerNode:
                 if not rospy.has_param('~%s_%s' % (gain, name)):
                     rospy.set_param('~%s_%s' % (gain, name), values[axis])
         self.frame_id = rospy.get_param('~frame_id', 'map')
-        self.pose_timeout = get_float('pose_timeout', 0.05, minimum=0.001)
+        self.pose_timeout = get_float('pose_timeout', ControllerParams.pose_timeout_s, minimum=0.001)
         self.speed_limit_timeout = get_float('speed_limit_timeout', 0.5, minimum=0.01)
         self.speed_limit = (math.inf, -math.inf)      # (limit, receive time)
         rate = get_float('rate', 100.0, minimum=1.0, maximum=1000.0)
