@@ -65,9 +65,11 @@ class VfhInput(unittest.TestCase):
         self.costmap_frame = 'map'
         self.assertTrue(wait_until(lambda: self.status == 'clear', 3.0), self.status)
         # An obstacle across the way: a detour, not the subgoal.
+        # status and setpoint come on two topics, in either order: wait for both.
         self.grid.data[50:75, 75:78] = 100
-        self.assertTrue(wait_until(lambda: self.status == 'detour', 3.0), self.status)
-        self.assertFalse(self.last_is(SUBGOAL))
+        self.assertTrue(wait_until(lambda: self.status == 'detour' and self.setpoints
+                                   and not self.last_is(SUBGOAL) and not self.last_is(POSE), 3.0),
+                        (self.status, self.setpoints[-1:]))
 
     def test_speed_limit_reaches_the_controller(self):
         self.assertTrue(wait_until(lambda: self.status == 'clear' and self.limit == 0.0, 10.0), self.limit)
@@ -76,9 +78,11 @@ class VfhInput(unittest.TestCase):
         self.grid.data[:, 50:52] = 100
         self.assertTrue(wait_until(lambda: self.limit is not None and 0.5 < self.limit < 1.0, 3.0), self.limit)
         limit = self.limit
+        # The controller gets the limit on its own connection: commands already under way may
+        # still be faster.  Then 20 commands in a row (0.2 s at 100 Hz) at the limit.
         del self.speeds[:]
-        self.assertTrue(wait_until(lambda: len(self.speeds) > 20, 3.0))
-        self.assertLessEqual(max(self.speeds[-20:]), limit + 1e-6)
+        self.assertTrue(wait_until(lambda: len(self.speeds) > 20 and max(self.speeds[-20:]) <= limit + 1e-6,
+                                   3.0), (limit, self.speeds[-20:]))
         self.assertGreater(min(self.speeds[-20:]), 0.5 * limit)
         self.grid.data[:] = 0                           # gone again: no limit
         self.assertTrue(wait_until(lambda: self.limit == 0.0, 3.0), self.limit)
