@@ -86,6 +86,36 @@ class ControllerParams:
         return replace(self, **changes).validate()
 
 
+# The names of cfg/PositionController.cfg (the pid_controller node's and the move_base plugin's
+# parameters): kp_x ... kd_theta, then these.
+AXES = ('x', 'y', 'theta')
+SCALAR_KEYS = ('n_filter', 'integral_zone_m', 'max_linear_m_s', 'max_angular_rad_s', 'error_saturation_m',
+               'saturation_mode', 'xy_tolerance_m', 'yaw_tolerance_rad', 'navigation_mode',
+               'switch_distance_m')
+
+
+def params_from_config(config, base=None):
+    """Config dict (cfg/PositionController.cfg names) -> validated ControllerParams.
+
+    Names missing from ``config`` keep the values of ``base`` (default: ControllerParams()).
+    """
+    base = base or ControllerParams()
+    gains = {g: tuple(config.get('%s_%s' % (g, a), getattr(base, g)[i]) for i, a in enumerate(AXES))
+             for g in ('kp', 'ki', 'kd')}
+    scalars = {k: config.get(k, getattr(base, k)) for k in SCALAR_KEYS}
+    return ControllerParams(**gains, **scalars, pose_timeout_s=base.pose_timeout_s).validate()
+
+
+def write_config(params, config):
+    """Copy ControllerParams into a config dict (cfg/PositionController.cfg names)."""
+    for axis, name in enumerate(AXES):
+        for gain in ('kp', 'ki', 'kd'):
+            config['%s_%s' % (gain, name)] = getattr(params, gain)[axis]
+    for key in SCALAR_KEYS:
+        config[key] = getattr(params, key)
+    return config
+
+
 def saturate_error(ex, ey, e_max):
     """Algorithm 5.1: clip the larger of |ex|, |ey| to e_max, keep the ratio."""
     if e_max <= 0 or (abs(ex) <= e_max and abs(ey) <= e_max):

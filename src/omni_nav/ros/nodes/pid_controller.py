@@ -36,37 +36,14 @@ from std_msgs.msg import Float64, String
 
 from omni_nav.cfg import PositionControllerConfig
 from omni_nav.core.geometry import Pose2D
-from omni_nav.core.position_controller import MOVING, ControllerParams, PositionController
+from omni_nav.core.position_controller import (AXES, MOVING, ControllerParams, PositionController,
+                                               params_from_config, write_config)
 from omni_nav.core.robot import load_robot
 from omni_nav.ros import conversions as conv
 from omni_nav.ros.params import get_float, run_node
 from omni_nav.ros.waiting import Ticker
 
 STALE = 'stale_pose'
-AXES = ('x', 'y', 'theta')
-
-
-SCALAR_KEYS = ('n_filter', 'integral_zone_m', 'max_linear_m_s', 'max_angular_rad_s', 'error_saturation_m',
-               'saturation_mode', 'xy_tolerance_m', 'yaw_tolerance_rad', 'navigation_mode',
-               'switch_distance_m')
-
-
-def params_from_config(config):
-    """dynamic_reconfigure config dict -> validated ControllerParams."""
-    gains = {g: tuple(config['%s_%s' % (g, a)] for a in AXES) for g in ('kp', 'ki', 'kd')}
-    return ControllerParams(**gains, **{k: config[k] for k in SCALAR_KEYS}).validate()
-
-
-def write_config(params, config):
-    """Copy ControllerParams into a dynamic_reconfigure config dict."""
-    for axis, name in enumerate(AXES):
-        for gain in ('kp', 'ki', 'kd'):
-            config['%s_%s' % (gain, name)] = getattr(params, gain)[axis]
-    for key in SCALAR_KEYS:
-        config[key] = getattr(params, key)
-    return config
-
-
 class PidControllerNode:
     """Wires topics, the timer and dynamic_reconfigure to a PositionController."""
 

@@ -1,0 +1,165 @@
+"""The move_base local planner: thesis chapter 6's horizon + VFH + chapter 5's PID in
+nav_core::BaseLocalPlanner terms.
+
+The C++ plugin ``omni_nav/OmniLocalPlanner`` (src/move_base_plugins/) is a thin
+shell that calls this class from move_base's controller thread, so move_base
+runs the same :class:`~omni_nav.core.navigation.Subgoals`,
+:class:`~omni_nav.core.navigation.Obstacles` and
+:class:`~omni_nav.core.position_controller.PositionController` as the ROS
+nodes and the headless runner.  move_base owns global planning here: every
+``setPlan`` restarts the horizon on move_base's path.
+
+``compute`` returns False (with a zero command) whenever the stack cannot
+drive on: the VFH is stuck, the horizon wants a new plan (path blocked, robot
+off the path, no progress), or the robot made no progress towards the goal
+for ``progress_timeout_s`` over all plans.  move_base then does what it does
+for any local planner: it replans, and after ``controller_patience`` runs its
+recovery behaviours and finally aborts the goal.  Once stalled, the plugin
+keeps failing until the goal changes, because any success would reset
+move_base's recovery index and the goal would never end.
+"""
+import math
+from dataclasses import dataclass, fields
+
+import numpy as np
+
+from omni_nav.core.costmap import to_occupancy
+from omni_nav.core.grid_map import GridMap
+from omni_nav.core.navigation import PRESETS, Obstacles, Subgoals, nav_params
+from omni_nav.core.position_controller import (AXES, SCALAR_KEYS, ControllerParams, PositionController,
+                                               params_from_config)
+from omni_nav.core.robot import load_robot
+from omni_nav.core.spatial_horizon import HorizonParams
+from omni_nav.core.vfh import STUCK
+
+NAV_RATE_HZ = 10.0          # the horizon + VFH cycle, as the spatial_horizon node
+MAX_DT_S = 0.2              # the controller's step is clamped to this [s]
+
+STACK_KEYS = ('robot', 'preset', 'footprint_padding', 'nav_rate')
+HORIZON_KEYS = tuple(f.name for f in fields(HorizonParams))
+CONTROLLER_KEYS = tuple('%s_%s' % (g, a) for g in ('kp', 'ki', 'kd') for a in AXES) + SCALAR_KEYS
+
+
+def check_keys(values):
+    """Refuse parameter names the plugin does not know (a typo would silently keep a default)."""
+    unknown = sorted(set(values) - set(STACK_KEYS + HORIZON_KEYS + CONTROLLER_KEYS))
+    if unknown:
+        raise ValueError('unknown OmniLocalPlanner parameter(s) %s; known: %s'
+                         % (', '.join(unknown), ', '.join(STACK_KEYS + HORIZON_KEYS + CONTROLLER_KEYS)))
+
+
+@dataclass(frozen=True)
+class Command:
+    """One computeVelocityCommands answer."""
+
+    ok: bool
+    cmd_body: tuple            # (vx, vy, wz) in the robot base frame
+    status: str                # the VFH status, or why the call failed
+
+
+class LocalPlanner:
+    """nav_core::BaseLocalPlanner over the omni_nav stack; time and data come from the caller.
+
+    ``values``: the plugin namespace's parameters (names as the nodes':
+    ``robot``, ``preset``, ``footprint_padding``, the spatial horizon's
+    HorizonParams fields, the controller's cfg/PositionController.cfg names).
+    """
+
+    def __init__(self, values=None):
+        values = dict(values or {})
+        check_keys(values)
+        robot = load_robot(str(values.get('robot', 'omni')))
+        preset = str(values.get('preset', 'improved'))
+        if preset not in PRESETS:
+            raise ValueError('preset must be one of %s, got %r' % (', '.join(PRESETS), preset))
+        padding = values.get('footprint_padding')
+        horizon = {k: values[k] for k in HORIZON_KEYS if k in values}
+        self.params = nav_params(robot, preset, None if padding is None else float(padding), **horizon)
+        self.nav_period = 1.0 / float(values.get('nav_rate', NAV_RATE_HZ))
+        self.subgoals = Subgoals(self.params)
+        self.obstacles = Obstacles(self.params)
+        self.subgoals.cspace = self.obstacles.cspace
+        base = ControllerParams(kp=robot.kp, ki=robot.ki, kd=robot.kd)
+        self.controller = PositionController(params_from_config(values, base))
+        self.pose = None
+        self.reset_goal()
+
+    def reset_goal(self):
+        self.goal = None
+        self.next_nav = -math.inf
+        self.last_call = None
+        self.failing = ''
+        self.stalled = False
+        self.progress_time = None
+        self.status = 'idle'
+
+    # -- nav_core::BaseLocalPlanner ---------------------------------------------------------
+
+    def set_plan(self, poses, now):
+        """setPlan: follow ``poses`` [(x, y, yaw)] (the local costmap's frame); False if empty."""
+        if len(poses) == 0:
+            return False
+        goal = tuple(float(v) for v in poses[-1])
+        if self.goal is None or math.dist(goal[:2], self.goal[:2]) > 1e-3 or goal[2] != self.goal[2]:
+            self.reset_goal()
+            self.goal = goal
+            self.controller.stop()
+            self.progress_time = now
+        self.subgoals.start(poses, goal, now)
+        self.next_nav = -math.inf             # the new path is looked at on the next call
+        return True
+
+    def compute(self, pose, now, costs, resolution, origin):
+        """computeVelocityCommands at ``pose`` (x, y, yaw) and ``now`` [s] on move_base's local
+        costmap: ``costs`` (rows y, columns x; costmap_2d's 0-255), its resolution [m] and
+        origin (x, y) [m].  Returns a :class:`Command`.
+        """
+        if self.goal is None:
+            return self._fail('no_plan')
+        if not all(math.isfinite(v) for v in pose):
+            return self._fail('bad_pose')
+        self.pose = tuple(pose)
+        if now >= self.next_nav - 1e-9:
+            self.next_nav = (math.floor(now / self.nav_period + 1e-9) + 1) * self.nav_period
+            grid = GridMap(to_occupancy(costs), resolution, (origin[0], origin[1], 0.0))
+            self._nav_tick(self.pose, now, grid)
+        if self.failing:
+            return self._fail(self.failing)
+        dt = self.nav_period / 10.0 if self.last_call is None else now - self.last_call
+        self.last_call = now
+        dt = min(max(dt, 1e-3), MAX_DT_S)
+        out = self.controller.update(self.pose, dt)
+        return Command(True, tuple(float(v) for v in out.cmd_body), self.status)
+
+    def is_goal_reached(self):
+        """isGoalReached: the subgoal is the goal, the controller reached it, within tolerance."""
+        return self.pose is not None and self.subgoals.reached(self.pose, self.controller.status)
+
+    def reconfigure(self, config):
+        """dynamic_reconfigure of the gains (cfg/PositionController.cfg names); the applied config."""
+        self.controller.set_params(params_from_config(config, self.controller.params))
+        return self.controller.params
+
+    # -- internals --------------------------------------------------------------------------
+
+    def _nav_tick(self, pose, now, grid):
+        horizon = self.subgoals.horizon
+        fresh_path = horizon.best_remaining == math.inf
+        step = self.subgoals.step(pose, now, grid, self.status)
+        if not fresh_path and horizon.progress_time == now:
+            self.progress_time = now
+        obstacle = self.obstacles.step(pose, step.subgoal, grid, 0.0)
+        self.status = obstacle.status
+        self.controller.set_speed_limit(obstacle.speed_limit_m_s)
+        self.controller.set_goal(obstacle.setpoint)
+        if now - self.progress_time > self.params.horizon.progress_timeout_s:
+            self.stalled = True
+        self.failing = ('stalled' if self.stalled else STUCK if obstacle.status == STUCK
+                        else step.replan or '')
+
+    def _fail(self, reason):
+        self.last_call = None
+        return Command(False, (0.0, 0.0, 0.0), reason)
+
+
+__all__ = ['LocalPlanner', 'Command', 'check_keys', 'NAV_RATE_HZ']
