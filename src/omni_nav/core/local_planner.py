@@ -21,8 +21,6 @@ move_base's recovery index and the goal would never end.
 import math
 from dataclasses import dataclass, fields
 
-import numpy as np
-
 from omni_nav.core.costmap import to_occupancy
 from omni_nav.core.grid_map import GridMap
 from omni_nav.core.navigation import PRESETS, Obstacles, Subgoals, nav_params

@@ -44,6 +44,8 @@ from omni_nav.ros.params import get_float, run_node
 from omni_nav.ros.waiting import Ticker
 
 STALE = 'stale_pose'
+
+
 class PidControllerNode:
     """Wires topics, the timer and dynamic_reconfigure to a PositionController."""
 
