@@ -33,6 +33,43 @@ catkin_install_python(PROGRAMS
   DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION}
 )
 
+# The move_base plugins (a thin C++ shell over omni_nav.core), built where the navigation stack
+# and pybind11 are found; elsewhere (Debian) the rest of the package builds and works alone.
+find_package(nav_core QUIET)
+find_package(costmap_2d QUIET)
+find_package(pluginlib QUIET)
+find_package(roscpp QUIET)
+find_package(tf2_ros QUIET)
+find_package(tf2_geometry_msgs QUIET)
+find_package(Python3 QUIET COMPONENTS Interpreter Development)   # the embedded interpreter
+find_package(pybind11 CONFIG QUIET)
+set(OMNI_NAV_PLUGIN_MISSING "")
+foreach(dep nav_core costmap_2d pluginlib roscpp tf2_ros tf2_geometry_msgs pybind11)
+  if(NOT ${dep}_FOUND)
+    list(APPEND OMNI_NAV_PLUGIN_MISSING ${dep})
+  endif()
+endforeach()
+if(OMNI_NAV_PLUGIN_MISSING)
+  message(STATUS "omni_nav: move_base plugins NOT built, missing: ${OMNI_NAV_PLUGIN_MISSING}")
+else()
+  message(STATUS "omni_nav: building the move_base plugins (OmniLocalPlanner)")
+  add_library(omni_nav_move_base_plugins
+    src/move_base_plugins/python_core.cpp
+    src/move_base_plugins/omni_local_planner.cpp
+  )
+  target_include_directories(omni_nav_move_base_plugins SYSTEM PRIVATE
+    ${nav_core_INCLUDE_DIRS} ${costmap_2d_INCLUDE_DIRS} ${pluginlib_INCLUDE_DIRS} ${roscpp_INCLUDE_DIRS}
+    ${tf2_ros_INCLUDE_DIRS} ${tf2_geometry_msgs_INCLUDE_DIRS} ${catkin_INCLUDE_DIRS}
+    ${CATKIN_DEVEL_PREFIX}/include)
+  target_link_libraries(omni_nav_move_base_plugins pybind11::embed
+    ${nav_core_LIBRARIES} ${costmap_2d_LIBRARIES} ${pluginlib_LIBRARIES} ${roscpp_LIBRARIES}
+    ${tf2_ros_LIBRARIES} ${catkin_LIBRARIES})
+  add_dependencies(omni_nav_move_base_plugins ${PROJECT_NAME}_gencfg)
+  install(TARGETS omni_nav_move_base_plugins
+    LIBRARY DESTINATION ${CATKIN_PACKAGE_LIB_DESTINATION}
+  )
+endif()
+
 install(DIRECTORY cfg launch maps rviz
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
 )

@@ -19,7 +19,8 @@ DEBS := ros-core-dev catkin python3-rospy python3-rostest python3-roslaunch pyth
 	python3-sensor-msgs python3-visualization-msgs python3-diagnostic-msgs python3-map-msgs \
 	python3-std-msgs python3-numpy python3-scipy python3-serial python3-yaml python3-pil \
 	python3-matplotlib python3-numba python3-tf2-geometry-msgs python3-skimage python3-pytest \
-	python3-hypothesis flake8 catkin-lint rosbash rviz xvfb xdotool libgl1-mesa-dri x11-utils imagemagick
+	python3-hypothesis flake8 catkin-lint rosbash rviz xvfb xdotool libgl1-mesa-dri x11-utils imagemagick \
+	tf2-tools pybind11-dev python3-dev pluginlib-dev libroscpp-dev libtf2-ros-dev libtf2-geometry-msgs-dev
 
 .PHONY: all setup debs build test unit lint catkin-lint rostest demo bench bench-full mutation clean
 

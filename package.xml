@@ -16,8 +16,16 @@
 
   <depend>dynamic_reconfigure</depend>
   <depend>rospy</depend>
+  <!-- the move_base plugins (CMake builds them only where these are found) -->
+  <depend>nav_core</depend>
+  <depend>costmap_2d</depend>
+  <depend>pluginlib</depend>
+  <depend>roscpp</depend>
+  <depend>tf2_ros</depend>
+  <depend>tf2_geometry_msgs</depend>
+  <build_depend>pybind11-dev</build_depend>
+  <exec_depend>move_base</exec_depend>
 
-  <exec_depend>tf2_ros</exec_depend>
   <exec_depend>actionlib</exec_depend>
   <exec_depend>std_msgs</exec_depend>
   <exec_depend>geometry_msgs</exec_depend>
@@ -27,7 +35,6 @@
   <exec_depend>diagnostic_msgs</exec_depend>
   <exec_depend>move_base_msgs</exec_depend>
   <exec_depend>map_msgs</exec_depend>
-  <exec_depend>tf2_geometry_msgs</exec_depend>
   <exec_depend>rosbag</exec_depend>
   <exec_depend>rviz</exec_depend>
   <exec_depend>rosgraph_msgs</exec_depend>
@@ -43,4 +50,8 @@
   <test_depend>python3-pytest</test_depend>
   <test_depend>python3-hypothesis</test_depend>
   <test_depend>python3-skimage</test_depend>
+
+  <export>
+    <nav_core plugin="${prefix}/cfg/nav_core_plugins.xml"/>
+  </export>
 </package>

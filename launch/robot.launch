@@ -18,7 +18,7 @@
   <arg name="can_ids" default="[-1, 1, 2, 3]" doc="CAN id of each wheel behind its port, -1 = USB"/>
   <arg name="navigation" default="true"/>
   <arg name="vfh" default="improved" doc="improved | thesis | off"/>
-  <arg name="planner" default="embedded" doc="embedded | move_base"/>
+  <arg name="planner" default="embedded" doc="embedded | move_base | plugin (navigation.launch; the last two need ros-noetic-navigation)"/>
   <arg name="wheel_odom_tf" default="false" doc="broadcast odom -> base_link (only without mocap tf)"/>
   <arg name="rviz" default="false" doc="open RViz here (usually on a workstation instead)"/>
 
@@ -39,7 +39,8 @@
 
   <node pkg="omni_nav" type="map_server" name="map_server" args="$(arg map_file)" required="true"/>
 
-  <include file="$(find omni_nav)/launch/controller.launch">
+  <!-- planner:=plugin: move_base's OmniLocalPlanner is the controller. -->
+  <include unless="$(eval navigation and planner == 'plugin')" file="$(find omni_nav)/launch/controller.launch">
     <arg name="robot" value="$(arg robot)"/>
     <arg name="pose_topic" value="$(arg pose_topic)"/>
   </include>

@@ -20,6 +20,7 @@
   <arg name="vesc_dir" default="/tmp/omni_nav_vesc" doc="emulated: folder of the pty links"/>
   <arg name="navigation" default="true" doc="start the navigation layer (planner, horizon, costmap, VFH)"/>
   <arg name="vfh" default="improved" doc="improved | thesis | off"/>
+  <arg name="planner" default="embedded" doc="embedded | move_base | plugin (navigation.launch; the last two need ros-noetic-navigation)"/>
   <arg name="lookahead" default="1.0" doc="spatial horizon look-ahead [m]"/>
 
   <param name="/use_sim_time" value="$(arg use_sim_time)"/>
@@ -48,7 +49,8 @@
   <node pkg="omni_nav" type="map_server" name="map_server" args="$(arg world_file)" output="screen"
         required="true"/>
 
-  <include file="$(find omni_nav)/launch/controller.launch">
+  <!-- planner:=plugin: move_base's OmniLocalPlanner is the controller. -->
+  <include unless="$(eval navigation and planner == 'plugin')" file="$(find omni_nav)/launch/controller.launch">
     <arg name="robot" value="$(arg robot)"/>
     <arg name="kp" value="$(arg kp)"/>
     <arg name="waypoint_clicks" value="$(arg waypoint_clicks)"/>
@@ -57,6 +59,7 @@
   <include if="$(arg navigation)" file="$(find omni_nav)/launch/navigation.launch">
     <arg name="robot" value="$(arg robot)"/>
     <arg name="vfh" value="$(arg vfh)"/>
+    <arg name="planner" value="$(arg planner)"/>
     <arg name="lookahead" value="$(arg lookahead)"/>
   </include>
 

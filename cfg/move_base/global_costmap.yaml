@@ -6,4 +6,5 @@ global_costmap:
   static_map: true
   plugins:
     - {name: static_layer, type: "costmap_2d::StaticLayer"}
+    - {name: obstacle_layer, type: "costmap_2d::ObstacleLayer"}   # make_plan sees what the lidar saw
     - {name: inflation_layer, type: "costmap_2d::InflationLayer"}

@@ -1,0 +1,35 @@
+<!-- A stock move_base (ros-noetic-navigation) with omni_nav's costmap configs, for both
+     move_base modes of navigation.launch:
+       mode:=move_base  only its make_plan service and local costmap feed omni_nav's nodes;
+       mode:=plugin     it drives the robot with omni_nav/OmniLocalPlanner (cmd_vel). -->
+<launch>
+  <arg name="mode" doc="move_base | plugin (cfg/move_base/MODE.yaml)"/>
+  <arg name="robot" default="omni" doc="omni | mecanum: footprint and the plugin's robot"/>
+  <arg name="vfh" default="improved" doc="the plugin's stack preset"/>
+  <arg name="footprint_padding" default="" doc="the plugin's footprint padding [m]; empty = the preset's"/>
+  <arg name="lookahead" default="1.0" doc="the plugin's spatial horizon look-ahead [m]"/>
+  <arg name="horizon_mode" default="continuous" doc="the plugin's horizon mode"/>
+  <arg name="scan_topic" default="scan"/>
+  <arg name="cmd_vel_topic" default="/cmd_vel" doc="where move_base's commands go (plugin mode)"/>
+
+  <node pkg="move_base" type="move_base" name="move_base" output="screen">
+    <rosparam file="$(find omni_nav)/cfg/move_base/$(arg mode).yaml" command="load"/>
+    <rosparam file="$(find omni_nav)/cfg/move_base/global_planner.yaml" command="load"/>
+    <rosparam file="$(find omni_nav)/cfg/move_base/costmap_common.yaml" command="load" ns="global_costmap"/>
+    <rosparam file="$(find omni_nav)/cfg/move_base/costmap_common.yaml" command="load" ns="local_costmap"/>
+    <rosparam file="$(find omni_nav)/cfg/move_base/global_costmap.yaml" command="load"/>
+    <rosparam file="$(find omni_nav)/cfg/move_base/local_costmap.yaml" command="load"/>
+    <rosparam file="$(find omni_nav)/cfg/robots/move_base_footprint_$(arg robot).yaml" command="load"/>
+    <group if="$(eval mode == 'plugin')">
+      <param name="OmniLocalPlanner/robot" value="$(arg robot)"/>
+      <param name="OmniLocalPlanner/preset" value="$(arg vfh)"/>
+      <param if="$(eval footprint_padding != '')" name="OmniLocalPlanner/footprint_padding" value="$(arg footprint_padding)"/>
+      <param name="OmniLocalPlanner/lookahead_m" value="$(arg lookahead)"/>
+      <param name="OmniLocalPlanner/mode" value="$(arg horizon_mode)"/>
+    </group>
+    <remap from="map" to="/map"/>
+    <remap from="scan" to="/$(arg scan_topic)"/>
+    <remap from="odom" to="/odom"/>
+    <remap from="cmd_vel" to="$(eval cmd_vel_topic if mode == 'plugin' else 'move_base_cmd_vel_unused')"/>
+  </node>
+</launch>

@@ -1,0 +1,206 @@
+// omni_nav/OmniLocalPlanner: a nav_core::BaseLocalPlanner that runs omni_nav's spatial
+// horizon, VFH and PID position controller (thesis chapters 5 and 6) inside move_base.
+//
+// A thin shell: it reads the robot pose from the local costmap's tf, hands move_base's
+// plan and local costmap to omni_nav.core.local_planner.LocalPlanner (one implementation
+// with the ROS nodes and the headless runner) and returns its body-frame command.
+#include "python_core.h"
+
+#include <costmap_2d/costmap_2d_ros.h>
+#include <dynamic_reconfigure/server.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <geometry_msgs/Twist.h>
+#include <nav_core/base_local_planner.h>
+#include <omni_nav/PositionControllerConfig.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <ros/ros.h>
+#include <std_msgs/String.h>
+#include <tf2/utils.h>
+#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
+#include <tf2_ros/buffer.h>
+
+#include <cmath>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace omni_nav
+{
+class OmniLocalPlanner : public nav_core::BaseLocalPlanner
+{
+public:
+  ~OmniLocalPlanner() override
+  {
+    if (planner_)
+    {
+      Gil gil;
+      planner_.reset();
+    }
+  }
+
+  void initialize(std::string name, tf2_ros::Buffer* tf, costmap_2d::Costmap2DROS* costmap_ros) override
+  {
+    tf_ = tf;
+    costmap_ros_ = costmap_ros;
+    ros::NodeHandle nh("~/" + name);
+    status_pub_ = nh.advertise<std_msgs::String>("status", 1, true);
+    ensurePython();
+    {
+      Gil gil;
+      try
+      {
+        py::module core = py::module::import("omni_nav.core.local_planner");
+        planner_ = std::make_unique<py::object>(core.attr("LocalPlanner")(paramsAsDict(nh)));
+        // The gains in use (the robot YAML's unless set) seed dynamic_reconfigure.
+        py::module pc = py::module::import("omni_nav.core.position_controller");
+        py::dict config = pc.attr("write_config")(planner_->attr("controller").attr("params"), py::dict());
+        for (auto item : config)
+        {
+          const std::string key = py::str(item.first);
+          if (py::isinstance<py::str>(item.second))
+            nh.setParam(key, item.second.cast<std::string>());
+          else
+            nh.setParam(key, item.second.cast<double>());
+        }
+      }
+      catch (const py::error_already_set& err)
+      {
+        ROS_FATAL("OmniLocalPlanner: %s", pythonError(err).c_str());
+        throw std::runtime_error("OmniLocalPlanner: " + pythonError(err));
+      }
+    }
+    reconfigure_ = std::make_unique<dynamic_reconfigure::Server<PositionControllerConfig>>(nh);
+    reconfigure_->setCallback([this](PositionControllerConfig& config, uint32_t) { onReconfigure(config); });
+    ROS_INFO("OmniLocalPlanner: omni_nav horizon + VFH + PID in %s, costmap frame %s", nh.getNamespace().c_str(),
+             costmap_ros_->getGlobalFrameID().c_str());
+  }
+
+  bool setPlan(const std::vector<geometry_msgs::PoseStamped>& plan) override
+  {
+    const std::string frame = costmap_ros_->getGlobalFrameID();
+    std::vector<std::vector<double>> poses;
+    poses.reserve(plan.size());
+    try
+    {
+      for (const auto& stamped : plan)
+      {
+        geometry_msgs::PoseStamped pose = stamped;
+        if (!pose.header.frame_id.empty() && pose.header.frame_id != frame)
+        {
+          pose.header.stamp = ros::Time(0);  // the latest transform: the plan is static in its frame
+          pose = tf_->transform(pose, frame, ros::Duration(0.1));
+        }
+        poses.push_back({ pose.pose.position.x, pose.pose.position.y, tf2::getYaw(pose.pose.orientation) });
+      }
+    }
+    catch (const tf2::TransformException& err)
+    {
+      ROS_ERROR("OmniLocalPlanner: cannot bring the plan into %s: %s", frame.c_str(), err.what());
+      return false;
+    }
+    Gil gil;
+    try
+    {
+      return planner_->attr("set_plan")(poses, ros::Time::now().toSec()).cast<bool>();
+    }
+    catch (const py::error_already_set& err)
+    {
+      ROS_ERROR("OmniLocalPlanner: setPlan: %s", pythonError(err).c_str());
+      return false;
+    }
+  }
+
+  bool computeVelocityCommands(geometry_msgs::Twist& cmd_vel) override
+  {
+    cmd_vel = geometry_msgs::Twist();
+    geometry_msgs::PoseStamped pose;
+    if (!costmap_ros_->getRobotPose(pose))
+    {
+      publishStatus("no_pose");
+      return false;  // tf older than the costmap's transform_tolerance: move_base stops the robot
+    }
+    const costmap_2d::Costmap2D& costmap = *costmap_ros_->getCostmap();
+    const unsigned int width = costmap.getSizeInCellsX(), height = costmap.getSizeInCellsY();
+    Gil gil;
+    try
+    {
+      py::array_t<unsigned char> costs({ height, width });
+      std::copy(costmap.getCharMap(), costmap.getCharMap() + width * height, costs.mutable_data());
+      py::object answer = planner_->attr("compute")(
+          py::make_tuple(pose.pose.position.x, pose.pose.position.y, tf2::getYaw(pose.pose.orientation)),
+          ros::Time::now().toSec(), costs, costmap.getResolution(),
+          py::make_tuple(costmap.getOriginX(), costmap.getOriginY()));
+      const auto cmd = answer.attr("cmd_body").cast<std::vector<double>>();
+      publishStatus(answer.attr("status").cast<std::string>());
+      if (!answer.attr("ok").cast<bool>())
+        return false;
+      cmd_vel.linear.x = cmd[0];
+      cmd_vel.linear.y = cmd[1];
+      cmd_vel.angular.z = cmd[2];
+      return std::isfinite(cmd[0]) && std::isfinite(cmd[1]) && std::isfinite(cmd[2]);
+    }
+    catch (const py::error_already_set& err)
+    {
+      ROS_ERROR_THROTTLE(1.0, "OmniLocalPlanner: computeVelocityCommands: %s", pythonError(err).c_str());
+      cmd_vel = geometry_msgs::Twist();
+      return false;
+    }
+  }
+
+  bool isGoalReached() override
+  {
+    Gil gil;
+    try
+    {
+      return planner_->attr("is_goal_reached")().cast<bool>();
+    }
+    catch (const py::error_already_set& err)
+    {
+      ROS_ERROR_THROTTLE(1.0, "OmniLocalPlanner: isGoalReached: %s", pythonError(err).c_str());
+      return false;
+    }
+  }
+
+private:
+  void onReconfigure(PositionControllerConfig& config)
+  {
+    dynamic_reconfigure::Config msg;
+    config.__toMessage__(msg);
+    Gil gil;
+    py::dict values;
+    for (const auto& p : msg.doubles)
+      values[py::str(p.name)] = p.value;
+    for (const auto& p : msg.strs)
+      values[py::str(p.name)] = p.value;
+    try
+    {
+      planner_->attr("reconfigure")(values);
+      ROS_INFO("OmniLocalPlanner: gains reconfigured");
+    }
+    catch (const py::error_already_set& err)
+    {
+      ROS_ERROR("OmniLocalPlanner: refused reconfiguration: %s", pythonError(err).c_str());
+    }
+  }
+
+  void publishStatus(const std::string& status)
+  {
+    if (status == last_status_)
+      return;
+    last_status_ = status;
+    std_msgs::String msg;
+    msg.data = status;
+    status_pub_.publish(msg);
+  }
+
+  tf2_ros::Buffer* tf_ = nullptr;
+  costmap_2d::Costmap2DROS* costmap_ros_ = nullptr;
+  std::unique_ptr<py::object> planner_;
+  std::unique_ptr<dynamic_reconfigure::Server<PositionControllerConfig>> reconfigure_;
+  ros::Publisher status_pub_;
+  std::string last_status_;
+};
+
+}  // namespace omni_nav
+
+PLUGINLIB_EXPORT_CLASS(omni_nav::OmniLocalPlanner, nav_core::BaseLocalPlanner)

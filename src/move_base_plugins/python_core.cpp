@@ -1,0 +1,71 @@
+#include "python_core.h"
+
+#include <XmlRpcValue.h>
+
+#include <mutex>
+
+namespace omni_nav
+{
+namespace
+{
+py::object toPython(XmlRpc::XmlRpcValue& value)
+{
+  switch (value.getType())
+  {
+    case XmlRpc::XmlRpcValue::TypeBoolean:
+      return py::bool_(static_cast<bool>(value));
+    case XmlRpc::XmlRpcValue::TypeInt:
+      return py::int_(static_cast<int>(value));
+    case XmlRpc::XmlRpcValue::TypeDouble:
+      return py::float_(static_cast<double>(value));
+    case XmlRpc::XmlRpcValue::TypeString:
+      return py::str(static_cast<std::string>(value));
+    case XmlRpc::XmlRpcValue::TypeArray:
+    {
+      py::list items;
+      for (int i = 0; i < value.size(); ++i)
+        items.append(toPython(value[i]));
+      return std::move(items);
+    }
+    case XmlRpc::XmlRpcValue::TypeStruct:
+    {
+      py::dict items;
+      for (auto& member : value)
+        items[py::str(member.first)] = toPython(member.second);
+      return std::move(items);
+    }
+    default:
+      return py::none();
+  }
+}
+}  // namespace
+
+void ensurePython()
+{
+  static std::once_flag started;
+  std::call_once(started, [] {
+    if (Py_IsInitialized())
+      return;
+    py::initialize_interpreter(false);  // no Python signal handlers: Ctrl-C stays ROS's
+    PyEval_SaveThread();                 // release the GIL; calls take it with Gil
+  });
+}
+
+py::dict paramsAsDict(const ros::NodeHandle& nh)
+{
+  XmlRpc::XmlRpcValue tree;
+  py::dict values;
+  if (!nh.getParam(nh.getNamespace(), tree) || tree.getType() != XmlRpc::XmlRpcValue::TypeStruct)
+    return values;
+  for (auto& member : tree)
+    if (member.second.getType() != XmlRpc::XmlRpcValue::TypeStruct)  // sub-namespaces are not ours
+      values[py::str(member.first)] = toPython(member.second);
+  return values;
+}
+
+std::string pythonError(const py::error_already_set& err)
+{
+  return err.what();
+}
+
+}  // namespace omni_nav
