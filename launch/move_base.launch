@@ -20,13 +20,11 @@
     <rosparam file="$(find omni_nav)/cfg/move_base/global_costmap.yaml" command="load"/>
     <rosparam file="$(find omni_nav)/cfg/move_base/local_costmap.yaml" command="load"/>
     <rosparam file="$(find omni_nav)/cfg/robots/move_base_footprint_$(arg robot).yaml" command="load"/>
-    <group if="$(eval mode == 'plugin')">
-      <param name="OmniLocalPlanner/robot" value="$(arg robot)"/>
-      <param name="OmniLocalPlanner/preset" value="$(arg vfh)"/>
-      <param if="$(eval footprint_padding != '')" name="OmniLocalPlanner/footprint_padding" value="$(arg footprint_padding)"/>
-      <param name="OmniLocalPlanner/lookahead_m" value="$(arg lookahead)"/>
-      <param name="OmniLocalPlanner/mode" value="$(arg horizon_mode)"/>
-    </group>
+    <param if="$(eval mode == 'plugin')" name="OmniLocalPlanner/robot" value="$(arg robot)"/>
+    <param if="$(eval mode == 'plugin')" name="OmniLocalPlanner/preset" value="$(arg vfh)"/>
+    <param if="$(eval mode == 'plugin' and footprint_padding != '')" name="OmniLocalPlanner/footprint_padding" value="$(arg footprint_padding)"/>
+    <param if="$(eval mode == 'plugin')" name="OmniLocalPlanner/lookahead_m" value="$(arg lookahead)"/>
+    <param if="$(eval mode == 'plugin')" name="OmniLocalPlanner/mode" value="$(arg horizon_mode)"/>
     <remap from="map" to="/map"/>
     <remap from="scan" to="/$(arg scan_topic)"/>
     <remap from="odom" to="/odom"/>

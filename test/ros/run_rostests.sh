@@ -7,10 +7,25 @@ tests=("$@")
 [ ${#tests[@]} -gt 0 ] || tests=($(cd "$(dirname "$0")" && ls *.test))
 passed=0; failed=0; skipped=0; status=0
 barn=$(/usr/bin/python3 -c 'from omni_nav.sim.barn import barn_dir; print(barn_dir())')
+# The move_base tests need a real move_base (ros-noetic-navigation) and the plugin built against it.
+nav_missing=""
+if ! rospack find move_base > /dev/null 2>&1; then
+  nav_missing="move_base not found by rospack (install ros-noetic-navigation)"
+else
+  nav_missing="libomni_nav_move_base_plugins.so not built (CMake did not find nav_core, costmap_2d, pluginlib or pybind11)"
+  for prefix in ${CMAKE_PREFIX_PATH//:/ }; do
+    [ -e "$prefix/lib/libomni_nav_move_base_plugins.so" ] && nav_missing=""
+  done
+fi
 for t in "${tests[@]}"; do
   name=$(basename "$t")
   if [[ $name == *barn* ]] && [ ! -d "$barn" ]; then
     echo "-- rostest $name SKIPPED: BARN data not found at $barn (../shared/benchmarks/barn or \$OMNI_NAV_BARN_DIR)"
+    skipped=$((skipped + 1))
+    continue
+  fi
+  if [[ $name == move_base_* ]] && [ -n "$nav_missing" ]; then
+    echo "-- rostest $name SKIPPED: $nav_missing"
     skipped=$((skipped + 1))
     continue
   fi

@@ -1,0 +1,138 @@
+#!/usr/bin/env python3
+"""rostest of omni_nav/OmniLocalPlanner inside a real move_base (planner:=plugin) in the simulator:
+goals through the world, a goal in a wall, cancel, the gains by dynamic_reconfigure.
+
+``~goal`` ([x, y, yaw]) is the goal across the world; ``~full`` (default true) adds the other cases.
+"""
+import math
+import unittest
+
+import actionlib
+import dynamic_reconfigure.client
+import rospy
+import rostest
+from actionlib_msgs.msg import GoalStatus
+from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
+from nav_msgs.msg import Odometry
+from std_msgs.msg import Bool, String
+
+from omni_nav.ros import conversions as conv
+from omni_nav.ros.waiting import wait_for_clock, wait_until
+
+IN_THE_WALL = (4.45, -1.0, 0.0)        # inside the arena's east wall (x 4.4 ... 4.5)
+
+
+class MoveBasePlugin(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        cls.truth = None
+        cls.speed = math.inf
+        cls.track = []
+        cls.collided = False
+        cls.statuses = []
+        rospy.Subscriber('simulator/ground_truth', Odometry, cls.on_truth)
+        rospy.Subscriber('simulator/collision', Bool, cls.on_collision)
+        rospy.Subscriber('move_base/OmniLocalPlanner/status', String, lambda m: cls.statuses.append(m.data))
+        assert wait_for_clock(), 'no /clock'
+        cls.client = actionlib.SimpleActionClient('move_base', MoveBaseAction)
+        assert cls.client.wait_for_server(rospy.Duration(60.0)), 'no move_base action server'
+        assert wait_until(lambda: cls.truth is not None, 20.0)
+        cls.start = cls.truth
+
+    @classmethod
+    def on_truth(cls, msg):
+        cls.truth = conv.pose2d_from_msg(msg)[1]
+        t = msg.twist.twist
+        cls.speed = math.hypot(t.linear.x, t.linear.y) + abs(t.angular.z)
+        cls.track.append((msg.header.stamp.to_sec(), cls.truth))
+
+    @classmethod
+    def on_collision(cls, msg):
+        cls.collided = cls.collided or msg.data
+
+    def send(self, pose, timeout_s=90.0):
+        self.client.send_goal(MoveBaseGoal(target_pose=conv.pose_stamped(pose, 'map', rospy.Time.now())))
+        self.assertTrue(self.client.wait_for_result(rospy.Duration(timeout_s)), 'no result in %g s' % timeout_s)
+        return self.client.get_state(), self.client.get_goal_status_text()
+
+    def assert_at(self, pose, xy_tol, yaw_tol):
+        """Within the plugin's goal tolerances (xy_tolerance_m, yaw_tolerance_rad) plus what the robot
+        rolls on after move_base stops commanding (< 2 cm at the controller's final speed)."""
+        self.assertLess(math.hypot(self.truth.x - pose[0], self.truth.y - pose[1]), xy_tol + 0.02, self.truth)
+        self.assertLess(abs(math.remainder(self.truth.theta - pose[2], 2 * math.pi)), yaw_tol + 0.02)
+
+    def drift_over(self, seconds):
+        """Largest distance [m] the robot moves from where it is over the next ``seconds`` (ROS time)."""
+        start = rospy.get_time()
+        self.assertTrue(wait_until(lambda: self.track[-1][0] >= start + seconds, seconds + 10.0))
+        held = [p for t, p in self.track if t >= start]
+        return max(math.hypot(p.x - held[0].x, p.y - held[0].y) for p in held)
+
+    def tolerances(self):
+        ns = 'move_base/OmniLocalPlanner/'
+        return rospy.get_param(ns + 'xy_tolerance_m', 0.1), rospy.get_param(ns + 'yaw_tolerance_rad', 0.1)
+
+    def test_1_goal_across_the_world(self):
+        goal = tuple(rospy.get_param('~goal'))
+        state, text = self.send(goal)
+        self.assertEqual(state, GoalStatus.SUCCEEDED, text)
+        self.assert_at(goal, *self.tolerances())
+        self.assertFalse(self.collided, 'the robot collided')
+        self.assertIn('clear', self.statuses)            # the plugin's VFH ran on move_base's costmap
+
+    def test_2_back_to_the_start_turned(self):
+        if not rospy.get_param('~full', True):
+            self.skipTest('~full is false')
+        goal = (self.start.x, self.start.y, math.pi / 2)
+        state, text = self.send(goal)
+        self.assertEqual(state, GoalStatus.SUCCEEDED, text)
+        self.assert_at(goal, *self.tolerances())
+        self.assertFalse(self.collided)
+
+    def test_3_goal_in_a_wall_aborts_without_moving(self):
+        if not rospy.get_param('~full', True):
+            self.skipTest('~full is false')
+        self.assertTrue(wait_until(lambda: self.speed < 1e-3, 10.0))
+        before = self.truth
+        state, text = self.send(IN_THE_WALL)
+        self.assertEqual(state, GoalStatus.ABORTED, text)
+        self.assertIn('valid plan', text)                # move_base: after its recoveries
+        self.assertLess(math.hypot(self.truth.x - before.x, self.truth.y - before.y), 0.05)
+
+    def test_4_cancel_stops_the_robot(self):
+        if not rospy.get_param('~full', True):
+            self.skipTest('~full is false')
+        goal = tuple(rospy.get_param('~goal'))
+        self.client.send_goal(MoveBaseGoal(target_pose=conv.pose_stamped(goal, 'map', rospy.Time.now())))
+        start = self.truth
+        self.assertTrue(wait_until(lambda: math.hypot(self.truth.x - start.x, self.truth.y - start.y) > 0.3,
+                                   30.0))
+        self.client.cancel_goal()
+        self.assertTrue(self.client.wait_for_result(rospy.Duration(5.0)))
+        self.assertEqual(self.client.get_state(), GoalStatus.PREEMPTED)
+        self.assertTrue(wait_until(lambda: self.speed < 1e-3, 10.0), 'still moving at %.3f' % self.speed)
+        self.assertLess(self.drift_over(1.0), 0.02)
+        self.assertFalse(self.collided)
+
+    def test_5_gains_by_dynamic_reconfigure(self):
+        if not rospy.get_param('~full', True):
+            self.skipTest('~full is false')
+        client = dynamic_reconfigure.client.Client('move_base/OmniLocalPlanner', timeout=10.0)
+        applied = client.update_configuration({'kp_x': 1.5, 'max_linear_m_s': 0.6})
+        self.assertEqual((applied['kp_x'], applied['max_linear_m_s']), (1.5, 0.6))
+        # The plugin drives with them: a goal 1.5 m west of the start (free in every world used),
+        # never faster than 0.6 m/s.
+        peak = []
+        sub = rospy.Subscriber('simulator/ground_truth', Odometry,
+                               lambda m: peak.append(math.hypot(m.twist.twist.linear.x, m.twist.twist.linear.y)))
+        goal = (self.start.x - 1.5, self.start.y, 0.0)
+        state, text = self.send(goal)
+        sub.unregister()
+        self.assertEqual(state, GoalStatus.SUCCEEDED, text)
+        self.assertLess(max(peak), 0.6 + 0.01)
+        self.assertGreater(max(peak), 0.5)
+
+
+if __name__ == '__main__':
+    rospy.init_node('test_move_base_plugin')
+    rostest.rosrun('omni_nav', 'move_base_plugin', MoveBasePlugin)
