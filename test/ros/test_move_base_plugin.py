@@ -1,8 +1,21 @@
 #!/usr/bin/env python3
-"""rostest of omni_nav/OmniLocalPlanner inside a real move_base (planner:=plugin) in the simulator:
-goals through the world, a goal in a wall, cancel, the gains by dynamic_reconfigure.
+"""rostest of omni_nav with a real move_base in the simulator, in both move_base modes: goals
+through the world, a goal in a wall, cancel, the gains by dynamic_reconfigure.
 
-``~goal`` ([x, y, yaw]) is the goal across the world; ``~full`` (default true) adds the other cases.
+planner:=plugin: move_base at /move_base drives with omni_nav/OmniLocalPlanner.  planner:=move_base:
+move_base's make_plan feeds the spatial_horizon node (which serves /move_base), the vfh node reads
+move_base's local costmap.
+
+| parameter | default | meaning |
+|---|---|---|
+| ~goal | (required) | [x, y, yaw] across the world |
+| ~full | true | also the start, wall, cancel and reconfigure cases |
+| ~status_topic | move_base/OmniLocalPlanner/status | the VFH's status (move_base mode: vfh/status) |
+| ~reconfigure | move_base/OmniLocalPlanner | the gains' dynamic_reconfigure server (pid_controller) |
+| ~horizon_ns | move_base/OmniLocalPlanner | where xy_tolerance_m, yaw_tolerance_rad are (spatial_horizon) |
+| ~plan_topic | move_base/GlobalPlanner/plan | the global plan shown in RViz (spatial_horizon/global_plan) |
+| ~wall_outcome | aborted | a goal in a wall: aborted (the robot stays), or succeeded at the free pose the text names |
+| ~wall_text | valid plan | what the result text of a goal in a wall must say |
 """
 import math
 import unittest
@@ -13,13 +26,14 @@ import rospy
 import rostest
 from actionlib_msgs.msg import GoalStatus
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
-from nav_msgs.msg import Odometry
+from nav_msgs.msg import Odometry, Path
 from std_msgs.msg import Bool, String
 
 from omni_nav.ros import conversions as conv
 from omni_nav.ros.waiting import wait_for_clock, wait_until
 
 IN_THE_WALL = (4.45, -1.0, 0.0)        # inside the arena's east wall (x 4.4 ... 4.5)
+PLUGIN = 'move_base/OmniLocalPlanner'
 
 
 class MoveBasePlugin(unittest.TestCase):
@@ -30,9 +44,12 @@ class MoveBasePlugin(unittest.TestCase):
         cls.track = []
         cls.collided = False
         cls.statuses = []
+        cls.plans = []
+        rospy.Subscriber(rospy.get_param('~plan_topic', 'move_base/GlobalPlanner/plan'), Path, cls.plans.append)
         rospy.Subscriber('simulator/ground_truth', Odometry, cls.on_truth)
         rospy.Subscriber('simulator/collision', Bool, cls.on_collision)
-        rospy.Subscriber('move_base/OmniLocalPlanner/status', String, lambda m: cls.statuses.append(m.data))
+        rospy.Subscriber(rospy.get_param('~status_topic', PLUGIN + '/status'), String,
+                         lambda m: cls.statuses.append(m.data))
         assert wait_for_clock(), 'no /clock'
         cls.client = actionlib.SimpleActionClient('move_base', MoveBaseAction)
         assert cls.client.wait_for_server(rospy.Duration(60.0)), 'no move_base action server'
@@ -69,8 +86,8 @@ class MoveBasePlugin(unittest.TestCase):
         return max(math.hypot(p.x - held[0].x, p.y - held[0].y) for p in held)
 
     def tolerances(self):
-        ns = 'move_base/OmniLocalPlanner/'
-        return rospy.get_param(ns + 'xy_tolerance_m', 0.1), rospy.get_param(ns + 'yaw_tolerance_rad', 0.1)
+        horizon = rospy.get_param('~horizon_ns', PLUGIN) + '/'
+        return rospy.get_param(horizon + 'xy_tolerance_m', 0.1), rospy.get_param(horizon + 'yaw_tolerance_rad', 0.1)
 
     def test_1_goal_across_the_world(self):
         goal = tuple(rospy.get_param('~goal'))
@@ -78,7 +95,9 @@ class MoveBasePlugin(unittest.TestCase):
         self.assertEqual(state, GoalStatus.SUCCEEDED, text)
         self.assert_at(goal, *self.tolerances())
         self.assertFalse(self.collided, 'the robot collided')
-        self.assertIn('clear', self.statuses)            # the plugin's VFH ran on move_base's costmap
+        self.assertIn('clear', self.statuses)            # the VFH ran on move_base's local costmap
+        self.assertTrue(self.plans and self.plans[-1].poses, 'no global plan published')
+        self.assertEqual(self.plans[-1].header.frame_id, 'map')     # RViz can show it
 
     def test_2_back_to_the_start_turned(self):
         if not rospy.get_param('~full', True):
@@ -89,15 +108,22 @@ class MoveBasePlugin(unittest.TestCase):
         self.assert_at(goal, *self.tolerances())
         self.assertFalse(self.collided)
 
-    def test_3_goal_in_a_wall_aborts_without_moving(self):
+    def test_3_goal_in_a_wall_is_never_driven_into(self):
         if not rospy.get_param('~full', True):
             self.skipTest('~full is false')
         self.assertTrue(wait_until(lambda: self.speed < 1e-3, 10.0))
         before = self.truth
         state, text = self.send(IN_THE_WALL)
-        self.assertEqual(state, GoalStatus.ABORTED, text)
-        self.assertIn('valid plan', text)                # move_base: after its recoveries
-        self.assertLess(math.hypot(self.truth.x - before.x, self.truth.y - before.y), 0.05)
+        self.assertIn(rospy.get_param('~wall_text', 'valid plan'), text)
+        self.assertFalse(self.collided)
+        if rospy.get_param('~wall_outcome', 'aborted') == 'aborted':      # plugin: after move_base's recoveries
+            self.assertEqual(state, GoalStatus.ABORTED, text)
+            self.assertLess(math.hypot(self.truth.x - before.x, self.truth.y - before.y), 0.05)
+        else:                                       # make_plan's tolerance moved the goal to a free pose
+            self.assertEqual(state, GoalStatus.SUCCEEDED, text)
+            x, y = (float(v) for v in text.split('(')[1].split(')')[0].split(','))
+            self.assertLess(math.hypot(self.truth.x - x, self.truth.y - y), self.tolerances()[0] + 0.02)
+            self.assertLess(x, 4.4 - 0.2)           # short of the wall by at least the footprint
 
     def test_4_cancel_stops_the_robot(self):
         if not rospy.get_param('~full', True):
@@ -117,7 +143,7 @@ class MoveBasePlugin(unittest.TestCase):
     def test_5_gains_by_dynamic_reconfigure(self):
         if not rospy.get_param('~full', True):
             self.skipTest('~full is false')
-        client = dynamic_reconfigure.client.Client('move_base/OmniLocalPlanner', timeout=10.0)
+        client = dynamic_reconfigure.client.Client(rospy.get_param('~reconfigure', PLUGIN), timeout=10.0)
         applied = client.update_configuration({'kp_x': 1.5, 'max_linear_m_s': 0.6})
         self.assertEqual((applied['kp_x'], applied['max_linear_m_s']), (1.5, 0.6))
         # The plugin drives with them: a goal 1.5 m west of the start (free in every world used),

@@ -8,6 +8,7 @@ import numpy as np
 import rospy
 import rostest
 from geometry_msgs.msg import PoseStamped, Twist
+from map_msgs.msg import OccupancyGridUpdate
 from nav_msgs.msg import OccupancyGrid
 from std_msgs.msg import Float64, String
 
@@ -34,6 +35,8 @@ class VfhInput(unittest.TestCase):
         self.pose_pub = rospy.Publisher('pose', PoseStamped, queue_size=1)
         self.subgoal_pub = rospy.Publisher('subgoal', PoseStamped, queue_size=1)
         self.costmap_pub = rospy.Publisher('local_costmap', OccupancyGrid, queue_size=1)
+        self.update_pub = rospy.Publisher('local_costmap_updates', OccupancyGridUpdate, queue_size=1)
+        self.send_updates = False
         self.grid = GridMap(np.zeros((120, 120), dtype=np.int8), 0.05, (-3.0, -3.0, 0.0))
         self.timers = [rospy.Timer(rospy.Duration(0.02), self.tick_pose),
                        rospy.Timer(rospy.Duration(0.2), self.tick_costmap)]
@@ -50,6 +53,11 @@ class VfhInput(unittest.TestCase):
     def tick_costmap(self, _event):
         if self.send_costmap:
             self.costmap_pub.publish(conv.occupancy_grid_msg(self.grid, self.costmap_frame, rospy.Time.now()))
+        elif self.send_updates:         # costmap_2d on a robot standing still: only the patch it changed
+            patch = OccupancyGridUpdate(x=70, y=45, width=15, height=30)
+            patch.header.stamp, patch.header.frame_id = rospy.Time.now(), 'map'
+            patch.data = self.grid.data[45:75, 70:85].flatten().tolist()
+            self.update_pub.publish(patch)
 
     def last_is(self, target):
         return bool(self.setpoints) and math.dist(self.setpoints[-1][:2], target[:2]) < 1e-6
@@ -70,6 +78,17 @@ class VfhInput(unittest.TestCase):
         self.assertTrue(wait_until(lambda: self.status == 'detour' and self.setpoints
                                    and not self.last_is(SUBGOAL) and not self.last_is(POSE), 3.0),
                         (self.status, self.setpoints[-1:]))
+
+    def test_updates_keep_the_costmap_fresh(self):
+        self.assertTrue(wait_until(lambda: self.status == 'clear' and self.last_is(SUBGOAL), 10.0), self.status)
+        self.send_costmap, self.send_updates = False, True
+        self.grid.data[50:75, 75:78] = 100           # seen in the patch only
+        self.assertTrue(wait_until(lambda: self.status == 'detour' and self.setpoints
+                                   and not self.last_is(SUBGOAL) and not self.last_is(POSE), 3.0), self.status)
+        self.grid.data[:] = 0
+        self.assertTrue(wait_until(lambda: self.status == 'clear' and self.last_is(SUBGOAL), 3.0), self.status)
+        self.send_updates = False                    # nothing at all: stale, hold
+        self.assertTrue(wait_until(lambda: self.status == 'hold' and self.last_is(POSE), 3.0), self.status)
 
     def test_speed_limit_reaches_the_controller(self):
         self.assertTrue(wait_until(lambda: self.status == 'clear' and self.limit == 0.0, 10.0), self.limit)

@@ -264,3 +264,13 @@ def test_a_vfh_detour_asks_the_horizon_for_a_replan_on_the_next_tick(mecanum):
         step = stack.nav_tick((0.0, 0.0, 0.0), 0.1 + 0.1 * k)
         assert step.status == DETOUR
     assert stack.replans == 1                           # at 1.1 s: blocked_replan_period after the plan
+
+
+def test_success_text_names_the_free_pose_a_blocked_goal_moved_to(mecanum):
+    subgoals = Subgoals(nav_params(mecanum, 'improved'))
+    path = [(0.0, 0.0, 0.0), (1.0, 0.0, 0.0), (2.0, 0.0, 0.0)]
+    subgoals.start(path, (2.05, 0.0, 0.0), 0.0)                  # within the 0.1 m goal tolerance
+    assert subgoals.success_text() == 'goal reached'
+    subgoals.start(path, (2.4, 0.3, 0.0), 0.0)                   # make_plan ended 0.5 m short
+    text = subgoals.success_text()
+    assert '(2.00, 0.00)' in text and '(2.40, 0.30)' in text and '0.50 m away' in text

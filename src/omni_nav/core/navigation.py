@@ -202,6 +202,16 @@ class Subgoals:
         return (self.active and self.horizon.subgoal == self.horizon.goal
                 and controller_status == REACHED and self.horizon.goal_reached(pose))
 
+    def success_text(self):
+        """The action's result text: it names the pose reached when the planner moved a goal that
+        lay in an obstacle to the nearest free pose within its tolerance."""
+        end, asked = self.horizon.goal, self.goal
+        moved = math.dist(end[:2], asked[:2])
+        if moved <= self.params.horizon.xy_tolerance_m:
+            return 'goal reached'
+        return ('goal reached at (%.2f, %.2f), the free pose nearest the requested (%.2f, %.2f), %.2f m away'
+                % (end[0], end[1], asked[0], asked[1], moved))
+
     def stop(self):
         self.goal = None
 

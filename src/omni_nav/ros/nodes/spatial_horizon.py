@@ -24,7 +24,7 @@ preempted by a new goal; a cancel holds the robot where it is.
 | ~frame_id | map | fixed frame |
 | lookahead_m ... max_replan_failures | core HorizonParams, cfg/SpatialHorizon.cfg | dynamic_reconfigure, see README |
 
-Topics: subscribes ``pose`` / ``odom``, ``local_costmap``, ``/move_base_simple/goal``,
+Topics: subscribes ``pose`` / ``odom``, ``local_costmap`` (and its ``_updates``), ``/move_base_simple/goal``,
 ``pid_controller/status``, ``vfh/status``, ``global_planner/status``;
 publishes ``subgoal`` (PoseStamped), ``~global_plan`` (Path), ``~status``
 (String).  Action server ``move_base``.
@@ -37,7 +37,7 @@ from actionlib_msgs.msg import GoalID
 from dynamic_reconfigure.server import Server
 from geometry_msgs.msg import PoseStamped
 from move_base_msgs.msg import MoveBaseAction, MoveBaseActionGoal, MoveBaseFeedback, MoveBaseResult
-from nav_msgs.msg import OccupancyGrid, Odometry, Path
+from nav_msgs.msg import Odometry, Path
 from nav_msgs.srv import GetPlan, GetPlanRequest
 from std_msgs.msg import String
 
@@ -45,6 +45,7 @@ from omni_nav.cfg import SpatialHorizonConfig
 from omni_nav.core.navigation import Subgoals
 from omni_nav.core.spatial_horizon import HorizonParams
 from omni_nav.ros import conversions as conv
+from omni_nav.ros.costmap_listener import CostmapListener
 from omni_nav.ros.frames import FrameError, FrameTransformer
 from omni_nav.ros.params import get_float, run_node, stack_params_from_ros
 from omni_nav.ros.waiting import Ticker, wait_until
@@ -81,9 +82,8 @@ class SpatialHorizonNode:
         self.controller_status = None
         self.vfh_status = None
         self.planner_status = ('', 0)          # (text, number of messages so far)
-        self.costmap = None
-        if nav.line_of_sight:
-            rospy.Subscriber('local_costmap', OccupancyGrid, self.on_costmap, queue_size=1)
+        self.costmap = CostmapListener('local_costmap', self.frames.fixed_frame, 'spatial_horizon') \
+            if nav.line_of_sight else None
         self.reconfigure = Server(SpatialHorizonConfig, self.on_reconfigure)
         service = rospy.get_param('~make_plan_service', 'move_base/make_plan')
         self.make_plan = rospy.ServiceProxy(service, GetPlan)
@@ -125,15 +125,9 @@ class SpatialHorizonNode:
         if pose.is_finite() and frame.lstrip('/') in ('', self.frames.fixed_frame):
             self.pose, self.pose_time = pose, rospy.get_time()
 
-    def on_costmap(self, msg):
-        if msg.header.frame_id.lstrip('/') == self.frames.fixed_frame:
-            self.costmap = (conv.grid_from_msg(msg), rospy.get_time())
-
     def fresh_costmap(self):
         """The local costmap if it is fresh (the stack's max_costmap_age), else None."""
-        if self.costmap is None or rospy.get_time() - self.costmap[1] > self.subgoals.params.max_costmap_age_s:
-            return None
-        return self.costmap[0]
+        return self.costmap.fresh(self.subgoals.params.max_costmap_age_s) if self.costmap is not None else None
 
     def on_controller_status(self, msg):
         self.controller_status = msg.data
@@ -174,6 +168,9 @@ class SpatialHorizonNode:
                 wait_until(lambda: self.planner_status[1] > seen, 1.0)
             text = self.planner_status[0] if self.planner_status[1] > seen else ''
             return None, 'Failed to find a valid plan (%s)' % (text if text not in ('', 'ok') else 'empty plan')
+        if not response.plan.header.frame_id:          # move_base's make_plan leaves it empty
+            response.plan.header.frame_id = self.frames.fixed_frame
+            response.plan.header.stamp = rospy.Time.now()
         return response.plan, ''
 
     def hold(self):
@@ -246,7 +243,7 @@ class SpatialHorizonNode:
                 self.server.publish_feedback(MoveBaseFeedback(
                     base_position=conv.pose_stamped(pose, self.frames.fixed_frame, stamp)))
                 if self.subgoals.reached(pose, self.controller_status):
-                    return 'succeeded', 'goal reached'
+                    return 'succeeded', self.subgoals.success_text()
                 if step.replan is not None:
                     self.replan(goal, step.replan, pose)
             ticker.sleep()

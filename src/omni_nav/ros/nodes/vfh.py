@@ -32,18 +32,16 @@ detour, stuck, hold, idle, disabled) and ``~rays`` (visualization_msgs/MarkerArr
 import math
 import threading
 
-import numpy as np
 import rospy
 from geometry_msgs.msg import Point, PoseStamped
-from map_msgs.msg import OccupancyGridUpdate
-from nav_msgs.msg import OccupancyGrid, Odometry
+from nav_msgs.msg import Odometry
 from std_msgs.msg import ColorRGBA, Float64, String
 from visualization_msgs.msg import Marker, MarkerArray
 
-from omni_nav.core.grid_map import GridMap
 from omni_nav.core.navigation import HOLD, Obstacles
 from omni_nav.core.vfh import STUCK
 from omni_nav.ros import conversions as conv
+from omni_nav.ros.costmap_listener import CostmapListener
 from omni_nav.ros.params import ParamError, get_float, run_node, stack_params_from_ros
 
 OVERRIDES = {'cost_threshold': 'cost_threshold', 'min_radius': 'min_radius_m',
@@ -83,7 +81,6 @@ class VfhNode:
         self.frame_id = rospy.get_param('~frame_id', 'map')
         self.subgoal_timeout = get_float('subgoal_timeout', 0.5, minimum=0.01)
         self.lock = threading.Lock()
-        self.grid = self.grid_stamp = None
         self.subgoal_time = None
         self.pose = self.pose_stamp = None
         self.status = None
@@ -91,9 +88,7 @@ class VfhNode:
         self.speed_limit_pub = rospy.Publisher('~speed_limit', Float64, queue_size=1, tcp_nodelay=True)
         self.status_pub = rospy.Publisher('~status', String, queue_size=1, latch=True)
         self.rays_pub = rospy.Publisher('~rays', MarkerArray, queue_size=1)
-        topic = rospy.get_param('~costmap_topic', 'local_costmap')
-        rospy.Subscriber(topic, OccupancyGrid, self.on_costmap, queue_size=1)
-        rospy.Subscriber(topic + '_updates', OccupancyGridUpdate, self.on_costmap_update, queue_size=5)
+        self.costmap = CostmapListener(rospy.get_param('~costmap_topic', 'local_costmap'), self.frame_id, 'vfh')
         rospy.Subscriber('pose', PoseStamped, self.on_pose, queue_size=1)
         rospy.Subscriber('odom', Odometry, self.on_pose, queue_size=1)
         rospy.Subscriber('subgoal', PoseStamped, self.on_subgoal, queue_size=1)
@@ -106,31 +101,6 @@ class VfhNode:
         rospy.logwarn_throttle(2.0, 'vfh: %s in frame %r, expected %r; ignored'
                                % (what, frame, self.frame_id))
         return False
-
-    @staticmethod
-    def stamp_of(msg):
-        """The time the data was made: the header stamp, or now for an unstamped message."""
-        return msg.header.stamp.to_sec() if not msg.header.stamp.is_zero() else rospy.get_time()
-
-    def on_costmap(self, msg):
-        if not self.in_frame(msg.header.frame_id, 'costmap'):
-            with self.lock:
-                self.grid = None
-            return
-        with self.lock:
-            self.grid = conv.grid_from_msg(msg)
-            self.grid_stamp = self.stamp_of(msg)
-
-    def on_costmap_update(self, msg):
-        """Patch the costmap as costmap_2d's costmap_updates describe."""
-        with self.lock:
-            if self.grid is None:
-                return
-            patch = np.asarray(msg.data, dtype=np.int8).reshape((msg.height, msg.width))
-            data = self.grid.data.copy()
-            data[msg.y:msg.y + msg.height, msg.x:msg.x + msg.width] = patch
-            self.grid = GridMap(data, self.grid.resolution, self.grid.origin)
-            self.grid_stamp = self.stamp_of(msg)
 
     def on_pose(self, msg):
         frame, pose = conv.pose2d_from_msg(msg)
@@ -154,7 +124,8 @@ class VfhNode:
         now = rospy.get_time()
         self.subgoal_time = now
         with self.lock:
-            pose, pose_stamp, grid, grid_stamp = self.pose, self.pose_stamp, self.grid, self.grid_stamp
+            pose, pose_stamp = self.pose, self.pose_stamp
+        grid, grid_stamp = self.costmap.latest()
         if pose is None or now - pose_stamp > self.params.pose_timeout_s:
             rospy.logwarn_throttle(2.0, 'vfh: no fresh pose; subgoal not filtered')
             return
