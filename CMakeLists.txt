@@ -52,10 +52,11 @@ endforeach()
 if(OMNI_NAV_PLUGIN_MISSING)
   message(STATUS "omni_nav: move_base plugins NOT built, missing: ${OMNI_NAV_PLUGIN_MISSING}")
 else()
-  message(STATUS "omni_nav: building the move_base plugins (OmniLocalPlanner)")
+  message(STATUS "omni_nav: building the move_base plugins (OmniLocalPlanner, OmniGlobalPlanner)")
   add_library(omni_nav_move_base_plugins
     src/move_base_plugins/python_core.cpp
     src/move_base_plugins/omni_local_planner.cpp
+    src/move_base_plugins/omni_global_planner.cpp
   )
   target_include_directories(omni_nav_move_base_plugins SYSTEM PRIVATE
     ${nav_core_INCLUDE_DIRS} ${costmap_2d_INCLUDE_DIRS} ${pluginlib_INCLUDE_DIRS} ${roscpp_INCLUDE_DIRS}

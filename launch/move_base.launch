@@ -1,7 +1,7 @@
 <!-- A stock move_base (ros-noetic-navigation) with omni_nav's costmap configs, for both
      move_base modes of navigation.launch:
        mode:=move_base  only its make_plan service and local costmap feed omni_nav's nodes;
-       mode:=plugin     it drives the robot with omni_nav/OmniLocalPlanner (cmd_vel). -->
+       mode:=plugin     it drives the robot with omni_nav/OmniGlobalPlanner and OmniLocalPlanner (cmd_vel). -->
 <launch>
   <arg name="mode" doc="move_base | plugin (cfg/move_base/MODE.yaml)"/>
   <arg name="robot" default="omni" doc="omni | mecanum: footprint and the plugin's robot"/>
@@ -20,6 +20,9 @@
     <rosparam file="$(find omni_nav)/cfg/move_base/global_costmap.yaml" command="load"/>
     <rosparam file="$(find omni_nav)/cfg/move_base/local_costmap.yaml" command="load"/>
     <rosparam file="$(find omni_nav)/cfg/robots/move_base_footprint_$(arg robot).yaml" command="load"/>
+    <param if="$(eval mode == 'plugin')" name="OmniGlobalPlanner/robot" value="$(arg robot)"/>
+    <param if="$(eval mode == 'plugin')" name="OmniGlobalPlanner/preset" value="$(arg vfh)"/>
+    <param if="$(eval mode == 'plugin' and footprint_padding != '')" name="OmniGlobalPlanner/footprint_padding" value="$(arg footprint_padding)"/>
     <param if="$(eval mode == 'plugin')" name="OmniLocalPlanner/robot" value="$(arg robot)"/>
     <param if="$(eval mode == 'plugin')" name="OmniLocalPlanner/preset" value="$(arg vfh)"/>
     <param if="$(eval mode == 'plugin' and footprint_padding != '')" name="OmniLocalPlanner/footprint_padding" value="$(arg footprint_padding)"/>

@@ -1,6 +1,6 @@
-# planner:=plugin: stock move_base at /move_base with omni_nav's local planner.
-# OmniLocalPlanner/* takes the nodes' parameter names (README, "move_base plugin").
-base_global_planner: global_planner/GlobalPlanner
+# planner:=plugin: stock move_base at /move_base with omni_nav's two planners.
+# OmniLocalPlanner/* and OmniGlobalPlanner/* take the nodes' parameter names (README, "move_base plugins").
+base_global_planner: omni_nav/OmniGlobalPlanner    # or global_planner/GlobalPlanner (cfg/move_base/global_planner.yaml)
 base_local_planner: omni_nav/OmniLocalPlanner
 # The thesis's control loop is 100 Hz (section 5.1.2); move_base calls the plugin at this rate.
 controller_frequency: 100.0

@@ -124,7 +124,7 @@ public:
     Gil gil;
     try
     {
-      py::array_t<unsigned char> costs({ height, width });
+      py::array_t<unsigned char> costs(std::vector<py::ssize_t>{ static_cast<py::ssize_t>(height), static_cast<py::ssize_t>(width) });
       std::copy(costmap.getCharMap(), costmap.getCharMap() + width * height, costs.mutable_data());
       py::object answer = planner_->attr("compute")(
           py::make_tuple(pose.pose.position.x, pose.pose.position.y, tf2::getYaw(pose.pose.orientation)),

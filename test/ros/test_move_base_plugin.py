@@ -13,7 +13,7 @@ move_base's local costmap.
 | ~status_topic | move_base/OmniLocalPlanner/status | the VFH's status (move_base mode: vfh/status) |
 | ~reconfigure | move_base/OmniLocalPlanner | the gains' dynamic_reconfigure server (pid_controller) |
 | ~horizon_ns | move_base/OmniLocalPlanner | where xy_tolerance_m, yaw_tolerance_rad are (spatial_horizon) |
-| ~plan_topic | move_base/GlobalPlanner/plan | the global plan shown in RViz (spatial_horizon/global_plan) |
+| ~plan_topic | move_base/OmniGlobalPlanner/plan | the global plan shown in RViz (spatial_horizon/global_plan) |
 | ~wall_outcome | aborted | a goal in a wall: aborted (the robot stays), or succeeded at the free pose the text names |
 | ~wall_text | valid plan | what the result text of a goal in a wall must say |
 """
@@ -45,7 +45,7 @@ class MoveBasePlugin(unittest.TestCase):
         cls.collided = False
         cls.statuses = []
         cls.plans = []
-        rospy.Subscriber(rospy.get_param('~plan_topic', 'move_base/GlobalPlanner/plan'), Path, cls.plans.append)
+        rospy.Subscriber(rospy.get_param('~plan_topic', 'move_base/OmniGlobalPlanner/plan'), Path, cls.plans.append)
         rospy.Subscriber('simulator/ground_truth', Odometry, cls.on_truth)
         rospy.Subscriber('simulator/collision', Bool, cls.on_collision)
         rospy.Subscriber(rospy.get_param('~status_topic', PLUGIN + '/status'), String,

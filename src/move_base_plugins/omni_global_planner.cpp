@@ -1,0 +1,123 @@
+// omni_nav/OmniGlobalPlanner: a nav_core::BaseGlobalPlanner running omni_nav's footprint-aware
+// planner (omni_nav.core.global_planner_plugin) on move_base's global costmap; move_base's own
+// make_plan service then serves omni_nav's plans.  A thin shell, as OmniLocalPlanner.
+#include "python_core.h"
+
+#include <costmap_2d/costmap_2d_ros.h>
+#include <geometry_msgs/PoseStamped.h>
+#include <nav_core/base_global_planner.h>
+#include <nav_msgs/Path.h>
+#include <pluginlib/class_list_macros.hpp>
+#include <ros/ros.h>
+#include <tf2/LinearMath/Quaternion.h>
+#include <tf2/utils.h>
+#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
+
+#include <memory>
+#include <string>
+#include <tuple>
+#include <vector>
+
+namespace omni_nav
+{
+class OmniGlobalPlanner : public nav_core::BaseGlobalPlanner
+{
+public:
+  ~OmniGlobalPlanner() override
+  {
+    if (planner_)
+    {
+      Gil gil;
+      planner_.reset();
+    }
+  }
+
+  void initialize(std::string name, costmap_2d::Costmap2DROS* costmap_ros) override
+  {
+    costmap_ros_ = costmap_ros;
+    ros::NodeHandle nh("~/" + name);
+    plan_pub_ = nh.advertise<nav_msgs::Path>("plan", 1, true);
+    ensurePython();
+    Gil gil;
+    try
+    {
+      py::module core = py::module::import("omni_nav.core.global_planner_plugin");
+      planner_ = std::make_unique<py::object>(core.attr("GlobalPlannerPlugin")(paramsAsDict(nh)));
+    }
+    catch (const py::error_already_set& err)
+    {
+      ROS_FATAL("OmniGlobalPlanner: %s", pythonError(err).c_str());
+      throw std::runtime_error("OmniGlobalPlanner: " + pythonError(err));
+    }
+    ROS_INFO("OmniGlobalPlanner: omni_nav's planner in %s on %s", nh.getNamespace().c_str(),
+             costmap_ros_->getGlobalFrameID().c_str());
+  }
+
+  bool makePlan(const geometry_msgs::PoseStamped& start, const geometry_msgs::PoseStamped& goal,
+                std::vector<geometry_msgs::PoseStamped>& plan) override
+  {
+    plan.clear();
+    const std::string frame = costmap_ros_->getGlobalFrameID();
+    if (goal.header.frame_id != frame || start.header.frame_id != frame)
+    {
+      ROS_ERROR("OmniGlobalPlanner: start (%s) and goal (%s) must be in the costmap's frame %s",
+                start.header.frame_id.c_str(), goal.header.frame_id.c_str(), frame.c_str());
+      return false;
+    }
+    // move_base holds the costmap's lock around makePlan (planner thread and make_plan service).
+    const costmap_2d::Costmap2D& costmap = *costmap_ros_->getCostmap();
+    const py::ssize_t width = costmap.getSizeInCellsX(), height = costmap.getSizeInCellsY();
+    std::vector<std::vector<double>> poses;
+    std::string why;
+    {
+      Gil gil;
+      try
+      {
+        py::array_t<unsigned char> costs(std::vector<py::ssize_t>{ height, width });
+        std::copy(costmap.getCharMap(), costmap.getCharMap() + width * height, costs.mutable_data());
+        py::tuple answer = planner_->attr("make_plan")(
+            costs, costmap.getResolution(), py::make_tuple(costmap.getOriginX(), costmap.getOriginY()),
+            py::make_tuple(start.pose.position.x, start.pose.position.y, tf2::getYaw(start.pose.orientation)),
+            py::make_tuple(goal.pose.position.x, goal.pose.position.y, tf2::getYaw(goal.pose.orientation)));
+        poses = answer[0].cast<std::vector<std::vector<double>>>();
+        why = answer[1].cast<std::string>();
+      }
+      catch (const py::error_already_set& err)
+      {
+        ROS_ERROR("OmniGlobalPlanner: makePlan: %s", pythonError(err).c_str());
+        return false;
+      }
+    }
+    if (poses.empty())
+    {
+      ROS_WARN_THROTTLE(1.0, "OmniGlobalPlanner: no plan: %s", why.c_str());
+      return false;
+    }
+    nav_msgs::Path path;
+    path.header.frame_id = frame;
+    path.header.stamp = ros::Time::now();
+    for (const auto& p : poses)
+    {
+      geometry_msgs::PoseStamped pose;
+      pose.header = path.header;
+      pose.pose.position.x = p[0];
+      pose.pose.position.y = p[1];
+      tf2::Quaternion q;
+      q.setRPY(0.0, 0.0, p[2]);
+      pose.pose.orientation = tf2::toMsg(q);
+      plan.push_back(pose);
+    }
+    path.poses = plan;
+    plan_pub_.publish(path);
+    return true;
+  }
+
+private:
+  costmap_2d::Costmap2DROS* costmap_ros_ = nullptr;
+  std::unique_ptr<py::object> planner_;
+  ros::Publisher plan_pub_;
+};
+
+}  // namespace omni_nav
+
+PLUGINLIB_EXPORT_CLASS(omni_nav::OmniGlobalPlanner, nav_core::BaseGlobalPlanner)
