@@ -12,6 +12,7 @@
   <arg name="pose_noise" default="0.0" doc="mocap noise std on x and y [m] (theta: the same in rad)"/>
   <arg name="pose_drop_prob" default="0.0" doc="chance of losing one mocap sample"/>
   <arg name="scan_drop_prob" default="0.0" doc="chance of losing one scan"/>
+  <arg name="pose_outages" default="[]" doc="'[[start_s, duration_s], ...]' of sim time without mocap (no pose, no tf)"/>
   <arg name="latency" default="0.0" doc="delay of pose and scan [s]"/>
   <arg name="rviz" default="false" doc="open RViz with rviz/omni_nav.rviz"/>
   <arg name="kp" default="" doc="override Kp on x, y and theta; empty = the robot YAML's"/>
@@ -35,6 +36,7 @@
     <rosparam param="pose_noise_std" subst_value="true">[$(arg pose_noise), $(arg pose_noise), $(arg pose_noise)]</rosparam>
     <param name="pose_drop_prob" value="$(arg pose_drop_prob)"/>
     <param name="scan_drop_prob" value="$(arg scan_drop_prob)"/>
+    <rosparam param="pose_outages" subst_value="true">$(arg pose_outages)</rosparam>
     <param name="latency" value="$(arg latency)"/>
     <param name="hardware" value="$(arg hardware)"/>
     <param name="vesc_dir" value="$(arg vesc_dir)"/>

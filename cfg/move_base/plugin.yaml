@@ -7,7 +7,7 @@ controller_frequency: 100.0
 controller_patience: 3.0        # failing this long -> recovery behaviours
 planner_frequency: 1.0          # replan each second on the global costmap (obstacle layer on)
 planner_patience: 3.0
-max_planning_retries: 5
+max_planning_retries: -1     # planner_patience alone: failed plans retry at once, so a count ends in ms
 oscillation_timeout: 0.0        # the plugin's own stall rule (progress_timeout_s) ends a stuck goal
 # An omnidirectional robot needs no in-place rotation to see around it (360 degree lidar):
 # clear the costmaps, conservatively then all of them, and replan.

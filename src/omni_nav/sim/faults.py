@@ -29,9 +29,13 @@ class Faults:
                 raise ValueError('pose_outages holds (start_s, duration_s) pairs')
         return self
 
+    def in_outage(self, t):
+        """True while the mocap is out (``pose_outages``): no pose, and no tf from it."""
+        return any(start <= t < start + length for start, length in self.pose_outages)
+
     def pose_lost(self, t, rng):
         """True when the mocap sample at time ``t`` does not arrive."""
-        if any(start <= t < start + length for start, length in self.pose_outages):
+        if self.in_outage(t):
             return True
         return self.pose_drop_prob > 0 and rng.random() < self.pose_drop_prob
 

@@ -20,7 +20,7 @@ checked against the world; collisions are published and logged.  With
 | ~rate_factor | 1.0 | real-time factor (sim time only) |
 | ~pose_noise_std | [0, 0, 0] | Gaussian mocap noise [m, m, rad] |
 | ~pose_drop_prob, ~scan_drop_prob | 0.0 | chance of losing one sample |
-| ~pose_outages | [] | [[start_s, duration_s], ...] without mocap |
+| ~pose_outages | [] | [[start_s, duration_s], ...] without mocap (no pose, no tf) |
 | ~latency | 0.0 | delay of pose and scan [s] |
 | ~cmd_timeout | 0.5 | no cmd_vel for this long [s] -> the plant is commanded zero |
 | ~lockstep | false | sim time only: the clock waits for the stack's answers (sim.lockstep) |
@@ -299,8 +299,10 @@ class SimulatorNode:
         else:
             # tf at the scan's own stamp (the pose the lidar scanned from, as the headless runner's
             # costmap takes it), so local_costmap never waits for the next mocap sample.
+            # In a mocap outage there is no tf either: it comes from the mocap on the robot.
             ranges, pose = item
-            if round(stamp.to_sec() / self.step_s) % self.substeps:      # no mocap sample at this stamp
+            if round(stamp.to_sec() / self.step_s) % self.substeps and \
+                    not self.sim.faults.in_outage(stamp.to_sec()):     # no mocap sample at this stamp
                 self.tf.sendTransform(conv.transform_msg(pose, self.frame_id, self.base_frame, stamp))
             self.scan_pub.publish(conv.laser_scan_msg(ranges, self.lidar_spec, self.laser_frame, stamp))
 
