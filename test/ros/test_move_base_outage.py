@@ -2,8 +2,9 @@
 """rostest: a mocap outage (no pose, no tf) during a planner:=plugin goal stops the robot; when the
 pose returns it drives on and the goal succeeds.
 
-``~robot`` names the robot (its model's lag bounds the braking); ``~outage`` [start_s, duration_s] must be the simulator's ``~pose_outages`` entry; the goal
-``~goal`` is sent ``~lead`` seconds of sim time before the outage, so the robot is under way.
+``~robot`` names the robot (its model's lag bounds the braking); ``~outage`` [start_s,
+duration_s] must be the simulator's ``~pose_outages`` entry; the goal ``~goal`` is sent ``~lead``
+seconds of sim time before the outage, so the robot is under way.
 """
 import math
 import unittest
