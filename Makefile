@@ -35,7 +35,12 @@ debs:
 
 build: debs
 	@mkdir -p $(WS)/src $(ROS_HOME)
-	@ln -sfn $(CURDIR) $(WS)/src/omni_nav
+	@# The package in the workspace: links to the repository's entries, without .build/ (a link
+	@# to the whole repository would hold the workspace itself, and rosrun would find every
+	@# executable again below .build/).
+	@[ ! -L $(WS)/src/omni_nav ] || rm $(WS)/src/omni_nav
+	@mkdir -p $(WS)/src/omni_nav && find $(WS)/src/omni_nav -maxdepth 1 -xtype l -delete
+	@for entry in $(CURDIR)/*; do ln -sfn $$entry $(WS)/src/omni_nav/; done
 	@cd $(WS) && catkin_make -DPYTHON_EXECUTABLE=$(PYTHON) -DCATKIN_ENABLE_TESTING=ON \
 	  -DCMAKE_BUILD_TYPE=Release > $(BUILD)/catkin_make.log 2>&1 \
 	  || { tail -40 $(BUILD)/catkin_make.log; exit 1; }

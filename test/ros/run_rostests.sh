@@ -7,16 +7,22 @@ tests=("$@")
 [ ${#tests[@]} -gt 0 ] || tests=($(cd "$(dirname "$0")" && ls *.test))
 passed=0; failed=0; skipped=0; status=0
 barn=$(/usr/bin/python3 -c 'from omni_nav.sim.barn import barn_dir; print(barn_dir())')
-# The move_base tests need a real move_base (ros-noetic-navigation) and the plugin built against it.
-nav_missing=""
-if ! rospack find move_base > /dev/null 2>&1; then
-  nav_missing="move_base not found by rospack (install ros-noetic-navigation)"
-else
-  nav_missing="libomni_nav_move_base_plugins.so not built (CMake did not find nav_core, costmap_2d, pluginlib or pybind11)"
-  for prefix in ${CMAKE_PREFIX_PATH//:/ }; do
-    [ -e "$prefix/lib/libomni_nav_move_base_plugins.so" ] && nav_missing=""
+# A test whose file says "needs: PKG ..." (ROS packages, or the plugin library
+# libomni_nav_move_base_plugins) is skipped, with the reason, where one is missing.
+plugin_built=""
+for prefix in ${CMAKE_PREFIX_PATH//:/ }; do
+  [ -e "$prefix/lib/libomni_nav_move_base_plugins.so" ] && plugin_built=yes
+done
+missing_for() {
+  local need
+  for need in $(sed -n 's/.*needs: \([a-z_ ]*\).*/\1/p' "$1"); do
+    if [ "$need" = libomni_nav_move_base_plugins ]; then
+      [ -n "$plugin_built" ] || { echo "the move_base plugins were not built (CMake did not find nav_core, costmap_2d, pluginlib or pybind11)"; return; }
+    elif ! rospack find "$need" > /dev/null 2>&1; then
+      echo "ROS package $need not found (ros-noetic-navigation)"; return
+    fi
   done
-fi
+}
 for t in "${tests[@]}"; do
   name=$(basename "$t")
   if [[ $name == *barn* ]] && [ ! -d "$barn" ]; then
@@ -24,8 +30,9 @@ for t in "${tests[@]}"; do
     skipped=$((skipped + 1))
     continue
   fi
-  if [[ $name == move_base_* ]] && [ -n "$nav_missing" ]; then
-    echo "-- rostest $name SKIPPED: $nav_missing"
+  missing=$(missing_for "$(dirname "$0")/$name")
+  if [ -n "$missing" ]; then
+    echo "-- rostest $name SKIPPED: $missing"
     skipped=$((skipped + 1))
     continue
   fi
