@@ -53,5 +53,7 @@
     <arg name="scan_topic" value="$(arg scan_topic)"/>
   </include>
 
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find omni_nav)/rviz/omni_nav.rviz"/>
+  <arg name="rviz_config" value="omni_nav" unless="$(eval planner == 'plugin')"/>
+  <arg name="rviz_config" value="move_base" if="$(eval planner == 'plugin')"/>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find omni_nav)/rviz/$(arg rviz_config).rviz"/>
 </launch>

@@ -14,7 +14,7 @@
   <arg name="scan_drop_prob" default="0.0" doc="chance of losing one scan"/>
   <arg name="pose_outages" default="[]" doc="'[[start_s, duration_s], ...]' of sim time without mocap (no pose, no tf)"/>
   <arg name="latency" default="0.0" doc="delay of pose and scan [s]"/>
-  <arg name="rviz" default="false" doc="open RViz with rviz/omni_nav.rviz"/>
+  <arg name="rviz" default="false" doc="open RViz with rviz/omni_nav.rviz (planner:=plugin: rviz/move_base.rviz)"/>
   <arg name="kp" default="" doc="override Kp on x, y and theta; empty = the robot YAML's"/>
   <arg name="waypoint_clicks" default="true" doc="RViz Publish Point appends waypoints"/>
   <arg name="hardware" default="none" doc="none | emulated: the real vesc_driver against emulated VESCs on ptys"/>
@@ -65,5 +65,7 @@
     <arg name="lookahead" value="$(arg lookahead)"/>
   </include>
 
-  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find omni_nav)/rviz/omni_nav.rviz"/>
+  <arg name="rviz_config" value="omni_nav" unless="$(eval planner == 'plugin')"/>
+  <arg name="rviz_config" value="move_base" if="$(eval planner == 'plugin')"/>
+  <node if="$(arg rviz)" pkg="rviz" type="rviz" name="rviz" args="-d $(find omni_nav)/rviz/$(arg rviz_config).rviz"/>
 </launch>

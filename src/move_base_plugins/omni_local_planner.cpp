@@ -15,6 +15,7 @@
 #include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
 #include <std_msgs/String.h>
+#include <tf2/LinearMath/Quaternion.h>
 #include <tf2/utils.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 #include <tf2_ros/buffer.h>
@@ -44,6 +45,8 @@ public:
     costmap_ros_ = costmap_ros;
     ros::NodeHandle nh("~/" + name);
     status_pub_ = nh.advertise<std_msgs::String>("status", 1, true);
+    subgoal_pub_ = nh.advertise<geometry_msgs::PoseStamped>("subgoal", 1);
+    setpoint_pub_ = nh.advertise<geometry_msgs::PoseStamped>("setpoint", 1);
     ensurePython();
     {
       Gil gil;
@@ -132,6 +135,8 @@ public:
           py::make_tuple(costmap.getOriginX(), costmap.getOriginY()));
       const auto cmd = answer.attr("cmd_body").cast<std::vector<double>>();
       publishStatus(answer.attr("status").cast<std::string>());
+      publishPose(subgoal_pub_, answer.attr("subgoal"));
+      publishPose(setpoint_pub_, answer.attr("setpoint"));
       if (!answer.attr("ok").cast<bool>())
         return false;
       cmd_vel.linear.x = cmd[0];
@@ -183,6 +188,23 @@ private:
     }
   }
 
+  /// A horizon + VFH cycle's (x, y, yaw) for RViz, in the costmap's frame; None: no cycle.
+  void publishPose(const ros::Publisher& pub, const py::object& pose)
+  {
+    if (pose.is_none() || pub.getNumSubscribers() == 0)
+      return;
+    const auto p = pose.cast<std::vector<double>>();
+    geometry_msgs::PoseStamped msg;
+    msg.header.frame_id = costmap_ros_->getGlobalFrameID();
+    msg.header.stamp = ros::Time::now();
+    msg.pose.position.x = p[0];
+    msg.pose.position.y = p[1];
+    tf2::Quaternion q;
+    q.setRPY(0.0, 0.0, p[2]);
+    msg.pose.orientation = tf2::toMsg(q);
+    pub.publish(msg);
+  }
+
   void publishStatus(const std::string& status)
   {
     if (status == last_status_)
@@ -197,7 +219,7 @@ private:
   costmap_2d::Costmap2DROS* costmap_ros_ = nullptr;
   std::unique_ptr<py::object> planner_;
   std::unique_ptr<dynamic_reconfigure::Server<PositionControllerConfig>> reconfigure_;
-  ros::Publisher status_pub_;
+  ros::Publisher status_pub_, subgoal_pub_, setpoint_pub_;
   std::string last_status_;
 };
 

@@ -53,6 +53,8 @@ class Command:
     ok: bool
     cmd_body: tuple            # (vx, vy, wz) in the robot base frame
     status: str                # the VFH status, or why the call failed
+    subgoal: tuple = None      # on a horizon + VFH cycle: the subgoal (x, y, yaw) ...
+    setpoint: tuple = None     # ... and the VFH's set-point for the controller
 
 
 class LocalPlanner:
@@ -117,17 +119,18 @@ class LocalPlanner:
         if not all(math.isfinite(v) for v in pose):
             return self._fail('bad_pose')
         self.pose = tuple(pose)
+        cycle = None
         if now >= self.next_nav - 1e-9:
             self.next_nav = (math.floor(now / self.nav_period + 1e-9) + 1) * self.nav_period
             grid = GridMap(to_occupancy(costs), resolution, (origin[0], origin[1], 0.0))
-            self._nav_tick(self.pose, now, grid)
+            cycle = self._nav_tick(self.pose, now, grid)
         if self.failing:
-            return self._fail(self.failing)
+            return self._fail(self.failing, cycle)
         dt = self.nav_period / 10.0 if self.last_call is None else now - self.last_call
         self.last_call = now
         dt = min(max(dt, 1e-3), MAX_DT_S)
         out = self.controller.update(self.pose, dt)
-        return Command(True, tuple(float(v) for v in out.cmd_body), self.status)
+        return Command(True, tuple(float(v) for v in out.cmd_body), self.status, *(cycle or (None, None)))
 
     def is_goal_reached(self):
         """isGoalReached: the subgoal is the goal, the controller reached it, within tolerance."""
@@ -154,10 +157,11 @@ class LocalPlanner:
             self.stalled = True
         self.failing = ('stalled' if self.stalled else STUCK if obstacle.status == STUCK
                         else step.replan or '')
+        return tuple(float(v) for v in step.subgoal), tuple(float(v) for v in obstacle.setpoint)
 
-    def _fail(self, reason):
+    def _fail(self, reason, cycle=None):
         self.last_call = None
-        return Command(False, (0.0, 0.0, 0.0), reason)
+        return Command(False, (0.0, 0.0, 0.0), reason, *(cycle or (None, None)))
 
 
 __all__ = ['LocalPlanner', 'Command', 'check_keys', 'NAV_RATE_HZ']
