@@ -9,6 +9,7 @@
   <arg name="footprint_padding" default="" doc="the plugin's footprint padding [m]; empty = the preset's"/>
   <arg name="lookahead" default="1.0" doc="the plugin's spatial horizon look-ahead [m]"/>
   <arg name="horizon_mode" default="continuous" doc="the plugin's horizon mode"/>
+  <arg name="kp" default="" doc="the plugin's Kp on x, y and theta; empty = the robot YAML's"/>
   <arg name="scan_topic" default="scan"/>
   <arg name="cmd_vel_topic" default="/cmd_vel" doc="where move_base's commands go (plugin mode)"/>
 
@@ -28,6 +29,9 @@
     <param if="$(eval mode == 'plugin' and footprint_padding != '')" name="OmniLocalPlanner/footprint_padding" value="$(arg footprint_padding)"/>
     <param if="$(eval mode == 'plugin')" name="OmniLocalPlanner/lookahead_m" value="$(arg lookahead)"/>
     <param if="$(eval mode == 'plugin')" name="OmniLocalPlanner/mode" value="$(arg horizon_mode)"/>
+    <param if="$(eval mode == 'plugin' and kp != '')" name="OmniLocalPlanner/kp_x" value="$(arg kp)"/>
+    <param if="$(eval mode == 'plugin' and kp != '')" name="OmniLocalPlanner/kp_y" value="$(arg kp)"/>
+    <param if="$(eval mode == 'plugin' and kp != '')" name="OmniLocalPlanner/kp_theta" value="$(arg kp)"/>
     <remap from="map" to="/map"/>
     <remap from="scan" to="/$(arg scan_topic)"/>
     <remap from="odom" to="/odom"/>

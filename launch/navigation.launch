@@ -10,6 +10,7 @@
   <arg name="lookahead" default="1.0" doc="spatial horizon look-ahead L [m]"/>
   <arg name="horizon_mode" default="continuous" doc="continuous | stepwise"/>
   <arg name="pose_topic" default="pose" doc="PoseStamped pose source"/>
+  <arg name="kp" default="" doc="planner:=plugin: the plugin's Kp (x, y, theta); empty = the robot YAML's"/>
   <arg name="scan_topic" default="scan" doc="LaserScan for the local costmap"/>
 
   <group if="$(eval planner == 'embedded')">
@@ -45,6 +46,7 @@
     <arg name="lookahead" value="$(arg lookahead)"/>
     <arg name="horizon_mode" value="$(arg horizon_mode)"/>
     <arg name="scan_topic" value="$(arg scan_topic)"/>
+    <arg name="kp" value="$(arg kp)"/>
   </include>
 
   <group unless="$(eval planner == 'plugin')">

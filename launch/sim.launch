@@ -63,6 +63,7 @@
     <arg name="vfh" value="$(arg vfh)"/>
     <arg name="planner" value="$(arg planner)"/>
     <arg name="lookahead" value="$(arg lookahead)"/>
+    <arg name="kp" value="$(arg kp)"/>
   </include>
 
   <arg name="rviz_config" value="omni_nav" unless="$(eval planner == 'plugin')"/>

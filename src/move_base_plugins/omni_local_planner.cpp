@@ -14,6 +14,7 @@
 #include <omni_nav/PositionControllerConfig.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
+#include <std_msgs/Float64.h>
 #include <std_msgs/String.h>
 #include <tf2/LinearMath/Quaternion.h>
 #include <tf2/utils.h>
@@ -47,6 +48,7 @@ public:
     status_pub_ = nh.advertise<std_msgs::String>("status", 1, true);
     subgoal_pub_ = nh.advertise<geometry_msgs::PoseStamped>("subgoal", 1);
     setpoint_pub_ = nh.advertise<geometry_msgs::PoseStamped>("setpoint", 1);
+    compute_time_pub_ = nh.advertise<std_msgs::Float64>("compute_time", 100);
     ensurePython();
     {
       Gil gil;
@@ -115,6 +117,35 @@ public:
 
   bool computeVelocityCommands(geometry_msgs::Twist& cmd_vel) override
   {
+    const ros::WallTime begin = ros::WallTime::now();
+    const bool ok = compute(cmd_vel);
+    if (compute_time_pub_.getNumSubscribers() > 0)  // the benchmark's figures (wall time per call)
+    {
+      std_msgs::Float64 msg;
+      msg.data = (ros::WallTime::now() - begin).toSec();
+      compute_time_pub_.publish(msg);
+    }
+    return ok;
+  }
+
+  bool isGoalReached() override
+  {
+    Gil gil;
+    try
+    {
+      return planner_->attr("is_goal_reached")().cast<bool>();
+    }
+    catch (const py::error_already_set& err)
+    {
+      ROS_ERROR_THROTTLE(1.0, "OmniLocalPlanner: isGoalReached: %s", pythonError(err).c_str());
+      return false;
+    }
+  }
+
+private:
+  /// computeVelocityCommands proper: pose, costmap, the Python stack, the command.
+  bool compute(geometry_msgs::Twist& cmd_vel)
+  {
     cmd_vel = geometry_msgs::Twist();
     geometry_msgs::PoseStamped pose;
     if (!costmap_ros_->getRobotPose(pose))
@@ -123,11 +154,11 @@ public:
       return false;  // tf older than the costmap's transform_tolerance: move_base stops the robot
     }
     const costmap_2d::Costmap2D& costmap = *costmap_ros_->getCostmap();
-    const unsigned int width = costmap.getSizeInCellsX(), height = costmap.getSizeInCellsY();
+    const py::ssize_t width = costmap.getSizeInCellsX(), height = costmap.getSizeInCellsY();
     Gil gil;
     try
     {
-      py::array_t<unsigned char> costs(std::vector<py::ssize_t>{ static_cast<py::ssize_t>(height), static_cast<py::ssize_t>(width) });
+      py::array_t<unsigned char> costs(std::vector<py::ssize_t>{ height, width });
       std::copy(costmap.getCharMap(), costmap.getCharMap() + width * height, costs.mutable_data());
       py::object answer = planner_->attr("compute")(
           py::make_tuple(pose.pose.position.x, pose.pose.position.y, tf2::getYaw(pose.pose.orientation)),
@@ -152,21 +183,6 @@ public:
     }
   }
 
-  bool isGoalReached() override
-  {
-    Gil gil;
-    try
-    {
-      return planner_->attr("is_goal_reached")().cast<bool>();
-    }
-    catch (const py::error_already_set& err)
-    {
-      ROS_ERROR_THROTTLE(1.0, "OmniLocalPlanner: isGoalReached: %s", pythonError(err).c_str());
-      return false;
-    }
-  }
-
-private:
   void onReconfigure(PositionControllerConfig& config)
   {
     dynamic_reconfigure::Config msg;
@@ -219,7 +235,7 @@ private:
   costmap_2d::Costmap2DROS* costmap_ros_ = nullptr;
   std::unique_ptr<py::object> planner_;
   std::unique_ptr<dynamic_reconfigure::Server<PositionControllerConfig>> reconfigure_;
-  ros::Publisher status_pub_, subgoal_pub_, setpoint_pub_;
+  ros::Publisher status_pub_, subgoal_pub_, setpoint_pub_, compute_time_pub_;
   std::string last_status_;
 };
 
