@@ -22,7 +22,7 @@ DEBS := ros-core-dev catkin python3-rospy python3-rostest python3-roslaunch pyth
 	python3-hypothesis flake8 catkin-lint rosbash rviz xvfb xdotool libgl1-mesa-dri x11-utils imagemagick \
 	tf2-tools pybind11-dev python3-dev pluginlib-dev libroscpp-dev libtf2-ros-dev libtf2-geometry-msgs-dev
 
-.PHONY: all setup debs build test unit lint catkin-lint rostest demo bench bench-full mutation clean
+.PHONY: all setup debs build test unit lint catkin-lint rostest install-test demo bench bench-full mutation clean
 
 all: build
 
@@ -65,7 +65,15 @@ rostest: build
 	@echo "== rostest (real rosmaster and roslaunch)"
 	@$(ENV) test/ros/run_rostests.sh $(BUILD) $(ROSTESTS)
 
-test: lint catkin-lint unit rostest
+# The install space as a release lays it out (catkin_make install), tested with install/setup.bash alone.
+install-test: build
+	@echo "== install space (catkin_make install)"
+	@cd $(WS) && catkin_make install -DPYTHON_EXECUTABLE=$(PYTHON) > $(BUILD)/catkin_install.log 2>&1 \
+	  || { tail -40 $(BUILD)/catkin_install.log; exit 1; }
+	@env -u PYTHONPATH -u CMAKE_PREFIX_PATH -u ROS_PACKAGE_PATH bash -c 'source $(WS)/install/setup.bash && \
+	  OMNI_NAV_INSTALL_PREFIX=$(WS)/install $(PYTHON) -m pytest -q -rs -p no:cacheprovider test/install'
+
+test: lint catkin-lint unit rostest install-test
 
 demo: build
 	@mkdir -p $(RESULTS)

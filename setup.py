@@ -4,6 +4,6 @@ from setuptools import setup
 
 setup(**generate_distutils_setup(
     packages=['omni_nav', 'omni_nav.core', 'omni_nav.sim', 'omni_nav.vesc',
-              'omni_nav.ros', 'omni_nav.ros.nodes'],
+              'omni_nav.ros', 'omni_nav.ros.nodes', 'omni_nav.tools'],
     package_dir={'': 'src'},
 ))

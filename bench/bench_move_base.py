@@ -10,6 +10,8 @@
 3. make_plan on one 1000 x 1000 map (0.05 m, 250 random rectangles), the same random start and
    goal pairs for every planner, interleaved: omni_nav's global_planner node, and move_base's
    make_plan service with GlobalPlanner, navfn and OmniGlobalPlanner; round trip of the service.
+4. The thesis worlds (arena, single obstacle, U-shape, S-shape) with both robots in both move_base
+   modes (planner:=move_base and planner:=plugin): the world's goal through the action.
 """
 import json
 import math
@@ -261,6 +263,7 @@ def planner_section(rounds):
         map_path, lethal = write_random_map(folder)
         proc = launch([planner_launch(folder, map_path)])
         try:
+            time.sleep(3.0)                                      # the master is up
             rospy.init_node('omni_nav_bench_planners', disable_signals=True)
             proxies = []
             for _, service, _ in PLANNERS:
@@ -302,10 +305,84 @@ def planner_section(rounds):
                                                     np.mean(lens)))
 
 
+# -- 4: the thesis worlds in both move_base modes -------------------------------------------
+
+MODE_WORLDS = ['arena', 'single_obstacle', 'u_shape', 's_shape']
+
+
+def mode_run(mode, world_name, robot_name):
+    """One goal across a thesis world in ``mode`` (move_base or plugin); a dict of the outcome."""
+    import actionlib
+    import rospy
+    from actionlib_msgs.msg import GoalStatus
+    from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
+    from nav_msgs.msg import Odometry
+    from std_msgs.msg import Bool
+
+    from omni_nav.ros import conversions as conv
+    from omni_nav.ros.waiting import wait_for_clock, wait_until
+    from omni_nav.sim.world import load_world
+
+    path = os.path.join(HERE, '..', 'maps', 'world_%s.yaml' % world_name)
+    world = load_world(path)
+    goal = world.goal
+    proc = launch(['omni_nav', 'sim.launch', 'planner:=%s' % mode, 'robot:=%s' % robot_name, 'kp:=2.0',
+                   'world:=%s' % world_name])
+    try:
+        time.sleep(3.0)
+        rospy.init_node('omni_nav_bench_modes', disable_signals=True)
+        state = dict(pose=None, collided=False)
+        rospy.Subscriber('simulator/ground_truth', Odometry, lambda m: state.update(pose=conv.pose2d_from_msg(m)[1]))
+        rospy.Subscriber('simulator/collision', Bool, lambda m: state.update(collided=state['collided'] or m.data))
+        if not wait_for_clock(60.0):
+            raise RuntimeError('no /clock')
+        client = actionlib.SimpleActionClient('move_base', MoveBaseAction)
+        if not client.wait_for_server(rospy.Duration(60.0)) or not wait_until(lambda: state['pose'], 30.0):
+            raise RuntimeError('no move_base action server or no ground truth')
+        rospy.sleep(1.0)
+        sent = rospy.get_time()
+        client.send_goal(MoveBaseGoal(target_pose=conv.pose_stamped(goal, 'map', rospy.Time.now())))
+        finished = client.wait_for_result(rospy.Duration(90.0))
+        elapsed = rospy.get_time() - sent
+        status = client.get_state()
+    finally:
+        stop(proc)
+    return dict(mode=mode, world=world_name, robot=robot_name, collision=state['collided'],
+                success=bool(finished and status == GoalStatus.SUCCEEDED and not state['collided']),
+                time=elapsed, miss=math.dist(state['pose'][:2], goal[:2]))
+
+
+def modes_section(repeats):
+    rows = []
+    jobs = [(m, w, r) for m in ('move_base', 'plugin') for w in MODE_WORLDS for r in ('omni', 'mecanum')]
+    for k, job in enumerate(jobs * repeats, 1):
+        out = subprocess.run([sys.executable, os.path.abspath(__file__), '--mode-one'] + list(job),
+                             capture_output=True, text=True, check=False)
+        if out.returncode != 0 or not out.stdout.strip():
+            raise SystemExit('%s failed: %s' % (' '.join(job), out.stderr.strip()[-400:]))
+        rows.append(json.loads(out.stdout.strip().splitlines()[-1]))
+        print('  [%2d/%d] %s %s %s: %s, %.1f s' % (k, len(jobs) * repeats, *job,
+                                                   'success' if rows[-1]['success'] else 'FAILED', rows[-1]['time']),
+              file=sys.stderr, flush=True)
+    print(header('The thesis worlds in both move_base modes'))
+    print('sim.launch (sim clock at real time, Kp 2, improved preset), the world\'s goal through the move_base '
+          'action, %d run(s) each; success = SUCCEEDED and no collision.\n' % repeats)
+    print('| mode | world | robot | successes | collisions | mean time [s] | mean distance to goal [m] |')
+    print('|---|---|---|---|---|---|---|')
+    for mode, world, robot in jobs:
+        part = [r for r in rows if (r['mode'], r['world'], r['robot']) == (mode, world, robot)]
+        print('| %s | %s | %s | %d / %d | %d | %.1f | %.3f |' % (
+            mode, world, robot, sum(r['success'] for r in part), len(part), sum(r['collision'] for r in part),
+            np.mean([r['time'] for r in part]), np.mean([r['miss'] for r in part])))
+
+
 def main():
     os.environ['ROS_MASTER_URI'] = 'http://localhost:%d' % PORT
     if sys.argv[1:2] == ['--barn-one']:
         print(json.dumps(plugin_run(int(sys.argv[2]))))
+        return
+    if sys.argv[1:2] == ['--mode-one']:
+        print(json.dumps(mode_run(*sys.argv[2:5])))
         return
     missing = navigation_missing()
     if missing:
@@ -319,6 +396,7 @@ def main():
         print('BARN data not found: the plugin-mode BARN section is skipped.', file=sys.stderr)
     print('  make_plan side by side ...', file=sys.stderr, flush=True)
     planner_section(60 if full else 30)
+    modes_section(3 if full else 1)
     sys.stdout.flush()
 
 

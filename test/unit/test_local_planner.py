@@ -100,7 +100,7 @@ def test_a_blocked_path_asks_move_base_for_a_new_plan():
 
 
 def test_stall_fails_until_a_new_goal():
-    planner = LocalPlanner({'robot': 'omni', 'progress_timeout_s': 2.0})
+    planner = LocalPlanner({'robot': 'omni', 'stall_timeout_s': 2.0})
     goal = (2.5, 0.0, 0.0)
     planner.set_plan(straight_plan((0.0, 0.0, 0.0), goal), 0.0)
     costs = free_costs()

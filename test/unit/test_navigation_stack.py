@@ -274,3 +274,47 @@ def test_success_text_names_the_free_pose_a_blocked_goal_moved_to(mecanum):
     subgoals.start(path, (2.4, 0.3, 0.0), 0.0)                   # make_plan ended 0.5 m short
     text = subgoals.success_text()
     assert '(2.00, 0.00)' in text and '(2.40, 0.30)' in text and '0.50 m away' in text
+
+
+def test_a_way_that_stays_blocked_ends_the_goal_however_often_the_replan_succeeds(mecanum):
+    """The same blocked path back from every replan (a planner that cannot see the obstacle):
+    no progress towards the goal for stall_timeout_s over all plans ends the goal."""
+    nav = nav_params(mecanum, 'improved', stall_timeout_s=6.0)
+    subgoals = Subgoals(nav)
+    path = [(0.1 * i, 0.0, 0.0) for i in range(40)]
+    subgoals.start(path, (3.9, 0.0, 0.0), 0.0)
+    pose, stalled_at = (0.0, 0.0, 0.0), None
+    for k in range(1, 100):
+        now = 0.1 * k
+        step = subgoals.step(pose, now, None, STUCK)
+        if step.stalled:
+            stalled_at = now
+            break
+        if step.replan is not None:
+            subgoals.replanned(path, step.replan, pose, now)          # succeeds, same path
+    assert stalled_at == pytest.approx(6.1, abs=0.11)
+    subgoals.start(path, (3.9, 0.0, 0.0), 10.0)                      # a new goal starts afresh
+    assert not subgoals.step(pose, 10.1).stalled
+
+
+def test_progress_on_a_replanned_path_keeps_the_goal_alive(mecanum):
+    subgoals = Subgoals(nav_params(mecanum, 'improved', stall_timeout_s=3.0))
+    path = [(0.1 * i, 0.0, 0.0) for i in range(60)]
+    subgoals.start(path, (5.9, 0.0, 0.0), 0.0)
+    for k in range(1, 100):                                # 0.5 m/s along the path, a replan each second
+        now = 0.1 * k
+        step = subgoals.step((0.05 * k, 0.0, 0.0), now)
+        assert not step.stalled, now
+        if k % 10 == 0:
+            subgoals.replanned(path[k // 2:], 'blocked', (0.05 * k, 0.0, 0.0), now)
+
+
+def test_the_stack_aborts_a_stalled_goal_with_the_reason(mecanum):
+    static = free_grid(200, origin=(-5.0, -5.0))
+    stack = NavigationStack(nav_params(mecanum, 'improved', stall_timeout_s=4.0), ControllerParams(), static)
+    assert stack.set_goal((3.0, 0.0, 0.0), (0.0, 0.0, 0.0), 0.0)
+    for k in range(1, 60):
+        stack.nav_tick((0.0, 0.0, 0.0), 0.1 * k)          # the robot never moves
+        if stack.aborted:
+            break
+    assert stack.aborted and stack.failure.startswith('stalled') and '4 s' in stack.failure

@@ -12,7 +12,7 @@ nodes and the headless runner.  move_base owns global planning here: every
 ``compute`` returns False (with a zero command) whenever the stack cannot
 drive on: the VFH is stuck, the horizon wants a new plan (path blocked, robot
 off the path, no progress), or the robot made no progress towards the goal
-for ``progress_timeout_s`` over all plans.  move_base then does what it does
+for ``stall_timeout_s`` over all plans (core.navigation.Subgoals).  move_base then does what it does
 for any local planner: it replans, and after ``controller_patience`` runs its
 recovery behaviours and finally aborts the goal.  Once stalled, the plugin
 keeps failing until the goal changes, because any success would reset
@@ -90,7 +90,6 @@ class LocalPlanner:
         self.last_call = None
         self.failing = ''
         self.stalled = False
-        self.progress_time = None
         self.status = 'idle'
 
     # -- nav_core::BaseLocalPlanner ---------------------------------------------------------
@@ -104,8 +103,9 @@ class LocalPlanner:
             self.reset_goal()
             self.goal = goal
             self.controller.stop()
-            self.progress_time = now
-        self.subgoals.start(poses, goal, now)
+            self.subgoals.start(poses, goal, now)
+        else:                               # move_base's replan: the goal's progress carries over
+            self.subgoals.replanned(poses, 'move_base', self.pose or tuple(poses[0]), now)
         self.next_nav = -math.inf             # the new path is looked at on the next call
         return True
 
@@ -144,17 +144,12 @@ class LocalPlanner:
     # -- internals --------------------------------------------------------------------------
 
     def _nav_tick(self, pose, now, grid):
-        horizon = self.subgoals.horizon
-        fresh_path = horizon.best_remaining == math.inf
         step = self.subgoals.step(pose, now, grid, self.status)
-        if not fresh_path and horizon.progress_time == now:
-            self.progress_time = now
+        self.stalled = self.stalled or step.stalled
         obstacle = self.obstacles.step(pose, step.subgoal, grid, 0.0)
         self.status = obstacle.status
         self.controller.set_speed_limit(obstacle.speed_limit_m_s)
         self.controller.set_goal(obstacle.setpoint)
-        if now - self.progress_time > self.params.horizon.progress_timeout_s:
-            self.stalled = True
         self.failing = ('stalled' if self.stalled else STUCK if obstacle.status == STUCK
                         else step.replan or '')
         return tuple(float(v) for v in step.subgoal), tuple(float(v) for v in obstacle.setpoint)

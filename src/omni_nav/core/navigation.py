@@ -122,10 +122,12 @@ class Planning:
 
 @dataclass(frozen=True)
 class SubgoalStep:
-    """One horizon cycle: the subgoal to publish and the replan due now (or None)."""
+    """One horizon cycle: the subgoal to publish, the replan due now (or None), and whether the
+    goal has stalled (no progress over all plans for ``stall_timeout_s``: abort it)."""
 
     subgoal: tuple
     replan: str
+    stalled: bool = False
 
 
 class Subgoals:
@@ -135,7 +137,10 @@ class Subgoals:
     ``replan_on_blocked``: also the path ahead crossing the configuration
     space or the VFH not heading for the subgoal); after a failed make_plan
     the next attempt waits ``blocked_replan_period_s`` whatever the reason,
-    and ``max_replan_failures`` failures in a row abort the goal.
+    and ``max_replan_failures`` failures in a row abort the goal.  Replans
+    that succeed but bring the robot no nearer (the same blocked way back
+    each time) end the goal too: progress on any of its paths is tracked per
+    goal, and none for ``stall_timeout_s`` marks the step ``stalled``.
     """
 
     def __init__(self, params):
@@ -161,6 +166,7 @@ class Subgoals:
         self.goal = tuple(goal)
         self.failures = 0
         self.retry_at = -math.inf
+        self.progress_time = now
         self._adopt(poses, now)
 
     def _adopt(self, poses, now):
@@ -174,11 +180,18 @@ class Subgoals:
 
     def step(self, pose, now, grid=None, vfh_status=None):
         """The subgoal for the robot at ``pose`` and the replan due now."""
+        fresh_path = self.horizon.best_remaining == math.inf     # its first update is no progress
         subgoal = self.horizon.update(pose, now, self.line_of_sight(grid, pose[2]))
+        if not fresh_path and self.horizon.progress_time == now:
+            self.progress_time = now
         blocked = self.params.replan_on_blocked and (self.horizon.path_blocked or
                                                      vfh_status in (DETOUR, STUCK))
         reason = self.horizon.replan_reason(pose, now, blocked) if now >= self.retry_at - TIME_EPS else None
-        return SubgoalStep(subgoal, reason)
+        stalled = now - self.progress_time > self.params.horizon.stall_timeout_s + TIME_EPS
+        return SubgoalStep(subgoal, reason, stalled)
+
+    def stall_text(self):
+        return 'no progress towards the goal for %.0f s: the way stays blocked' % self.params.horizon.stall_timeout_s
 
     def replanned(self, poses, reason, pose, now):
         """A replan (``poses``) for ``reason`` succeeded: adopt it unless the horizon keeps the old path."""
@@ -305,6 +318,10 @@ class NavigationStack:
         grid = self.grid if grid_age <= self.params.max_costmap_age_s else None
         vfh_status = self.last.status if self.last is not None else None
         step = self.subgoals.step(pose, now, grid, vfh_status)
+        if step.stalled:
+            self.failure = 'stalled: %s' % self.subgoals.stall_text()
+            self.abort()
+            return None
         self.last = self.obstacles.step(pose, step.subgoal, self.grid, grid_age)
         self.stuck_events += self.last.status == STUCK
         self.controller.set_speed_limit(self.last.speed_limit_m_s)

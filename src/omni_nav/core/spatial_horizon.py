@@ -46,6 +46,7 @@ class HorizonParams:
     blocked_replan_period_s: float = 1.0  # at most one replan this often while the way is blocked
     switch_ratio: float = 0.9             # periodic replan: take it only if shorter than this x remaining
     max_replan_failures: int = 5          # then the goal is aborted
+    stall_timeout_s: float = 20.0         # no progress towards the goal for this long, over all plans: abort
 
     def validate(self):
         if not (math.isfinite(self.lookahead_m) and self.lookahead_m > 0):
@@ -56,7 +57,7 @@ class HorizonParams:
             raise ValueError('subgoal_orientation must be goal or tangent')
         for name in ('subgoal_reached_m', 'xy_tolerance_m', 'yaw_tolerance_rad',
                      'max_path_deviation_m', 'progress_timeout_s', 'min_progress_m',
-                     'blocked_replan_period_s'):
+                     'blocked_replan_period_s', 'stall_timeout_s'):
             if not getattr(self, name) > 0:
                 raise ValueError('%s must be > 0' % name)
         if self.replan_period_s < 0 or not 0 < self.switch_ratio <= 1:

@@ -52,7 +52,7 @@ from omni_nav.ros.waiting import Ticker, wait_until
 
 CONFIG_KEYS = ('lookahead_m', 'mode', 'subgoal_orientation', 'subgoal_reached_m', 'xy_tolerance_m',
                'yaw_tolerance_rad', 'max_path_deviation_m', 'progress_timeout_s', 'replan_period_s',
-               'switch_ratio', 'blocked_replan_period_s', 'max_replan_failures')
+               'switch_ratio', 'blocked_replan_period_s', 'max_replan_failures', 'stall_timeout_s')
 
 
 class GoalAborted(Exception):
@@ -181,6 +181,7 @@ class SpatialHorizonNode:
     def finish(self, outcome, text):
         self.status_pub.publish(String(data='%s: %s' % (outcome, text) if text else outcome))
         if outcome == 'succeeded':
+            rospy.loginfo('spatial_horizon: %s', text)
             self.server.set_succeeded(MoveBaseResult(), text)
         elif outcome == 'preempted':
             self.server.set_preempted(MoveBaseResult(), text)
@@ -244,6 +245,8 @@ class SpatialHorizonNode:
                     base_position=conv.pose_stamped(pose, self.frames.fixed_frame, stamp)))
                 if self.subgoals.reached(pose, self.controller_status):
                     return 'succeeded', self.subgoals.success_text()
+                if step.stalled:
+                    raise GoalAborted(self.subgoals.stall_text())
                 if step.replan is not None:
                     self.replan(goal, step.replan, pose)
             ticker.sleep()
