@@ -71,7 +71,7 @@ install-test: build
 	@cd $(WS) && catkin_make install -DPYTHON_EXECUTABLE=$(PYTHON) > $(BUILD)/catkin_install.log 2>&1 \
 	  || { tail -40 $(BUILD)/catkin_install.log; exit 1; }
 	@env -u PYTHONPATH -u CMAKE_PREFIX_PATH -u ROS_PACKAGE_PATH bash -c 'source $(WS)/install/setup.bash && \
-	  OMNI_NAV_INSTALL_PREFIX=$(WS)/install $(PYTHON) -m pytest -q -rs -p no:cacheprovider test/install'
+	  OMNI_NAV_INSTALL_PREFIX=$(WS)/install $(PYTHON) -m pytest -q -rs -p no:cacheprovider -W ignore::DeprecationWarning test/install'
 
 test: lint catkin-lint unit rostest install-test
 

@@ -2,13 +2,13 @@
 run by ``make install-test`` with install/setup.bash sourced instead of devel/setup.bash.
 
 Every Python module imports from the install prefix, the nodes find the robot YAMLs and maps in
-share/omni_nav, the installed scripts start, and sim.launch drives a goal to success.
+share/omni_nav, the installed scripts start, and sim.launch drives a goal to success (also with the
+installed move_base plugins, where move_base is found).
 """
 import os
 import pkgutil
 import subprocess
 import sys
-import time
 
 import pytest
 
@@ -63,31 +63,22 @@ def test_installed_scripts_start():
     assert out.returncode == 0 and 'Kp' in out.stdout, out.stderr[-400:]
 
 
-def test_sim_launch_drives_a_goal():
-    env = dict(os.environ, ROS_MASTER_URI='http://localhost:%d' % PORT)
-    os.environ['ROS_MASTER_URI'] = env['ROS_MASTER_URI']
-    launch = subprocess.Popen(['roslaunch', '-p', str(PORT), 'omni_nav', 'sim.launch', 'world:=single_obstacle'],
-                              env=env, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE)
-    try:
-        time.sleep(3.0)
-        import actionlib
-        import rospy
-        from actionlib_msgs.msg import GoalStatus
-        from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
+def move_base_missing():
+    if subprocess.run(['rospack', 'find', 'move_base'], capture_output=True, check=False).returncode != 0:
+        return 'move_base not found (ros-noetic-navigation)'
+    if not os.path.exists(os.path.join(PREFIX, 'lib', 'libomni_nav_move_base_plugins.so')):
+        return 'the move_base plugins were not built'
+    return ''
 
-        from omni_nav.ros import conversions as conv
-        from omni_nav.ros.waiting import wait_for_clock
-        rospy.init_node('install_space_test', disable_signals=True)
-        assert wait_for_clock(60.0), 'no /clock from the installed simulator'
-        client = actionlib.SimpleActionClient('move_base', MoveBaseAction)
-        assert client.wait_for_server(rospy.Duration(60.0)), 'no move_base action server'
-        client.send_goal(MoveBaseGoal(target_pose=conv.pose_stamped((2.8, -1.2, 0.0), 'map', rospy.Time.now())))
-        assert client.wait_for_result(rospy.Duration(90.0)), 'no result'
-        assert client.get_state() == GoalStatus.SUCCEEDED, client.get_goal_status_text()
-    finally:
-        launch.terminate()
-        _, err = launch.communicate(timeout=30)
-    assert 'Traceback' not in err.decode(errors='replace'), err.decode(errors='replace')[-2000:]
+
+@pytest.mark.parametrize('planner', ['embedded', 'plugin'])
+def test_sim_launch_drives_a_goal(planner):
+    if planner == 'plugin' and move_base_missing():
+        pytest.skip(move_base_missing())
+    port = PORT + (planner == 'plugin')
+    out = subprocess.run([sys.executable, os.path.join(os.path.dirname(__file__), 'drive_goal.py'), planner,
+                          str(port)], capture_output=True, text=True, timeout=300)
+    assert out.returncode == 0, out.stdout[-1000:] + out.stderr[-2000:]
 
 
 if __name__ == '__main__':

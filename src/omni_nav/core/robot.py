@@ -11,6 +11,8 @@ from typing import Tuple
 
 import yaml
 
+from omni_nav.core.package_paths import package_path
+
 
 class RobotConfigError(ValueError):
     """A robot description is missing a key or holds an impossible value."""
@@ -153,13 +155,11 @@ def _validate(robot):
 
 
 def robots_dir():
-    """The ``cfg/robots`` folder of this source tree or install."""
-    here = os.path.dirname(os.path.abspath(__file__))
-    for candidate in (os.path.join(here, '..', '..', '..', 'cfg', 'robots'),
-                      os.path.join(here, '..', '..', '..', 'share', 'omni_nav', 'cfg', 'robots')):
-        if os.path.isdir(candidate):
-            return os.path.normpath(candidate)
-    raise RobotConfigError('cannot find cfg/robots next to %s' % here)
+    """The ``cfg/robots`` folder of this source tree or install space."""
+    try:
+        return package_path('cfg', 'robots')
+    except FileNotFoundError as err:
+        raise RobotConfigError(str(err)) from None
 
 
 def load_robot(name_or_path, model_set=None):

@@ -7,18 +7,16 @@ minimum clearance, path-tracking error and simulation speed on stdout.
 Exit code 1 if any scenario failed, 2 if the file is unusable.
 """
 import argparse
-import os
 import sys
 import time
 
 from omni_nav.core.grid_map import read_yaml
+from omni_nav.core.package_paths import package_path
 from omni_nav.core.position_controller import ControllerParams
 from omni_nav.core.robot import RobotConfigError, load_robot
 from omni_nav.core.navigation import nav_params
 from omni_nav.sim.runner import Scenario, run_scenario
 from omni_nav.sim.world import WorldError, load_world
-
-MAPS = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', '..', 'maps'))
 
 
 class ScenarioFileError(ValueError):
@@ -26,7 +24,7 @@ class ScenarioFileError(ValueError):
 
 
 def world_path(name):
-    return name if name.endswith('.yaml') else os.path.join(MAPS, 'world_%s.yaml' % name)
+    return name if name.endswith('.yaml') else package_path('maps', 'world_%s.yaml' % name)
 
 
 def build(entry, defaults):
