@@ -53,6 +53,19 @@ def test_plugin_mode_passes_the_stack_arguments_to_both_plugins():
         assert line in out.stdout, line
 
 
+def test_move_base_mode_neither_appends_unreachable_goals_nor_clears_costmaps():
+    ros_environment()
+    out = subprocess.run(['roslaunch', '--dump-params', 'omni_nav', 'sim.launch', 'planner:=move_base'],
+                         capture_output=True, text=True, timeout=60, check=False)
+    assert out.returncode == 0, out.stderr
+    for line in ('/planner/move_base/make_plan_add_unreachable_goal: false',
+                 '/planner/move_base/make_plan_clear_costmap: false',
+                 '/spatial_horizon/make_plan_service: planner/move_base/make_plan'):
+        assert line in out.stdout, line
+    layers = out.stdout.split('/planner/move_base/global_costmap/plugins:')[1].split('\n/')[0]
+    assert 'costmap_2d::ObstacleLayer' in layers          # make_plan sees what the lidar saw
+
+
 def test_kp_override_reaches_the_controller():
     ros_environment()
     out = subprocess.run(['roslaunch', '--dump-params', 'omni_nav', 'controller.launch', 'kp:=1.5'],
