@@ -60,8 +60,7 @@ else()
   )
   target_include_directories(omni_nav_move_base_plugins SYSTEM PRIVATE
     ${nav_core_INCLUDE_DIRS} ${costmap_2d_INCLUDE_DIRS} ${pluginlib_INCLUDE_DIRS} ${roscpp_INCLUDE_DIRS}
-    ${tf2_ros_INCLUDE_DIRS} ${tf2_geometry_msgs_INCLUDE_DIRS} ${catkin_INCLUDE_DIRS}
-    ${CATKIN_DEVEL_PREFIX}/include)
+    ${tf2_ros_INCLUDE_DIRS} ${tf2_geometry_msgs_INCLUDE_DIRS} ${catkin_INCLUDE_DIRS})
   target_link_libraries(omni_nav_move_base_plugins pybind11::embed
     ${nav_core_LIBRARIES} ${costmap_2d_LIBRARIES} ${pluginlib_LIBRARIES} ${roscpp_LIBRARIES}
     ${tf2_ros_LIBRARIES} ${catkin_LIBRARIES})

@@ -6,7 +6,8 @@
     Position control, path following and obstacle avoidance for 4-wheel
     omnidirectional platforms (omni wheels at 45 degrees, and mecanum):
     PID position controller, spatial-horizon intermediate planner, VFH filter,
-    VESC serial driver and an embedded simulator.
+    VESC serial driver, an embedded simulator, and move_base plugins
+    (omni_nav/OmniLocalPlanner, omni_nav/OmniGlobalPlanner).
   </description>
   <maintainer email="omni_nav@example.com">omni_nav developers</maintainer>
   <license>BSD-3-Clause</license>
@@ -17,12 +18,18 @@
   <depend>dynamic_reconfigure</depend>
   <depend>rospy</depend>
   <!-- the move_base plugins (CMake builds them only where these are found) -->
-  <depend>nav_core</depend>
-  <depend>costmap_2d</depend>
-  <depend>pluginlib</depend>
-  <depend>roscpp</depend>
-  <depend>tf2_ros</depend>
-  <depend>tf2_geometry_msgs</depend>
+  <build_depend>nav_core</build_depend>
+  <exec_depend>nav_core</exec_depend>
+  <build_depend>costmap_2d</build_depend>
+  <exec_depend>costmap_2d</exec_depend>
+  <build_depend>pluginlib</build_depend>
+  <exec_depend>pluginlib</exec_depend>
+  <build_depend>roscpp</build_depend>
+  <exec_depend>roscpp</exec_depend>
+  <build_depend>tf2_ros</build_depend>
+  <exec_depend>tf2_ros</exec_depend>
+  <build_depend>tf2_geometry_msgs</build_depend>
+  <exec_depend>tf2_geometry_msgs</exec_depend>
   <build_depend>pybind11-dev</build_depend>
   <exec_depend>move_base</exec_depend>
 

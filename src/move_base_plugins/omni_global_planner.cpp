@@ -9,7 +9,6 @@
 #include <nav_msgs/Path.h>
 #include <pluginlib/class_list_macros.hpp>
 #include <ros/ros.h>
-#include <tf2/LinearMath/Quaternion.h>
 #include <tf2/utils.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 
@@ -23,32 +22,12 @@ namespace omni_nav
 class OmniGlobalPlanner : public nav_core::BaseGlobalPlanner
 {
 public:
-  ~OmniGlobalPlanner() override
-  {
-    if (planner_)
-    {
-      Gil gil;
-      planner_.reset();
-    }
-  }
-
   void initialize(std::string name, costmap_2d::Costmap2DROS* costmap_ros) override
   {
     costmap_ros_ = costmap_ros;
     ros::NodeHandle nh("~/" + name);
     plan_pub_ = nh.advertise<nav_msgs::Path>("plan", 1, true);
-    ensurePython();
-    Gil gil;
-    try
-    {
-      py::module core = py::module::import("omni_nav.core.global_planner_plugin");
-      planner_ = std::make_unique<py::object>(core.attr("GlobalPlannerPlugin")(paramsAsDict(nh)));
-    }
-    catch (const py::error_already_set& err)
-    {
-      ROS_FATAL("OmniGlobalPlanner: %s", pythonError(err).c_str());
-      throw std::runtime_error("OmniGlobalPlanner: " + pythonError(err));
-    }
+    planner_.create("omni_nav.core.global_planner_plugin", "GlobalPlannerPlugin", nh, "OmniGlobalPlanner");
     ROS_INFO("OmniGlobalPlanner: omni_nav's planner in %s on %s", nh.getNamespace().c_str(),
              costmap_ros_->getGlobalFrameID().c_str());
   }
@@ -97,16 +76,7 @@ public:
     path.header.frame_id = frame;
     path.header.stamp = ros::Time::now();
     for (const auto& p : poses)
-    {
-      geometry_msgs::PoseStamped pose;
-      pose.header = path.header;
-      pose.pose.position.x = p[0];
-      pose.pose.position.y = p[1];
-      tf2::Quaternion q;
-      q.setRPY(0.0, 0.0, p[2]);
-      pose.pose.orientation = tf2::toMsg(q);
-      plan.push_back(pose);
-    }
+      plan.push_back(planarPose(path.header, p));
     path.poses = plan;
     plan_pub_.publish(path);
     return true;
@@ -114,7 +84,7 @@ public:
 
 private:
   costmap_2d::Costmap2DROS* costmap_ros_ = nullptr;
-  std::unique_ptr<py::object> planner_;
+  PythonObject planner_;
   ros::Publisher plan_pub_;
 };
 

@@ -16,7 +16,6 @@
 #include <ros/ros.h>
 #include <std_msgs/Float64.h>
 #include <std_msgs/String.h>
-#include <tf2/LinearMath/Quaternion.h>
 #include <tf2/utils.h>
 #include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 #include <tf2_ros/buffer.h>
@@ -31,15 +30,6 @@ namespace omni_nav
 class OmniLocalPlanner : public nav_core::BaseLocalPlanner
 {
 public:
-  ~OmniLocalPlanner() override
-  {
-    if (planner_)
-    {
-      Gil gil;
-      planner_.reset();
-    }
-  }
-
   void initialize(std::string name, tf2_ros::Buffer* tf, costmap_2d::Costmap2DROS* costmap_ros) override
   {
     tf_ = tf;
@@ -49,13 +39,11 @@ public:
     subgoal_pub_ = nh.advertise<geometry_msgs::PoseStamped>("subgoal", 1);
     setpoint_pub_ = nh.advertise<geometry_msgs::PoseStamped>("setpoint", 1);
     compute_time_pub_ = nh.advertise<std_msgs::Float64>("compute_time", 100);
-    ensurePython();
+    planner_.create("omni_nav.core.local_planner", "LocalPlanner", nh, "OmniLocalPlanner");
     {
       Gil gil;
       try
       {
-        py::module core = py::module::import("omni_nav.core.local_planner");
-        planner_ = std::make_unique<py::object>(core.attr("LocalPlanner")(paramsAsDict(nh)));
         // The gains in use (the robot YAML's unless set) seed dynamic_reconfigure.
         py::module pc = py::module::import("omni_nav.core.position_controller");
         py::dict config = pc.attr("write_config")(planner_->attr("controller").attr("params"), py::dict());
@@ -209,16 +197,10 @@ private:
   {
     if (pose.is_none() || pub.getNumSubscribers() == 0)
       return;
-    const auto p = pose.cast<std::vector<double>>();
-    geometry_msgs::PoseStamped msg;
-    msg.header.frame_id = costmap_ros_->getGlobalFrameID();
-    msg.header.stamp = ros::Time::now();
-    msg.pose.position.x = p[0];
-    msg.pose.position.y = p[1];
-    tf2::Quaternion q;
-    q.setRPY(0.0, 0.0, p[2]);
-    msg.pose.orientation = tf2::toMsg(q);
-    pub.publish(msg);
+    std_msgs::Header header;
+    header.frame_id = costmap_ros_->getGlobalFrameID();
+    header.stamp = ros::Time::now();
+    pub.publish(planarPose(header, pose.cast<std::vector<double>>()));
   }
 
   void publishStatus(const std::string& status)
@@ -233,7 +215,7 @@ private:
 
   tf2_ros::Buffer* tf_ = nullptr;
   costmap_2d::Costmap2DROS* costmap_ros_ = nullptr;
-  std::unique_ptr<py::object> planner_;
+  PythonObject planner_;
   std::unique_ptr<dynamic_reconfigure::Server<PositionControllerConfig>> reconfigure_;
   ros::Publisher status_pub_, subgoal_pub_, setpoint_pub_, compute_time_pub_;
   std::string last_status_;

@@ -1,6 +1,8 @@
 #include "python_core.h"
 
 #include <XmlRpcValue.h>
+#include <tf2/LinearMath/Quaternion.h>
+#include <tf2_geometry_msgs/tf2_geometry_msgs.h>
 
 #include <mutex>
 
@@ -63,9 +65,46 @@ py::dict paramsAsDict(const ros::NodeHandle& nh)
   return values;
 }
 
+geometry_msgs::PoseStamped planarPose(const std_msgs::Header& header, const std::vector<double>& pose)
+{
+  geometry_msgs::PoseStamped msg;
+  msg.header = header;
+  msg.pose.position.x = pose[0];
+  msg.pose.position.y = pose[1];
+  tf2::Quaternion q;
+  q.setRPY(0.0, 0.0, pose[2]);
+  msg.pose.orientation = tf2::toMsg(q);
+  return msg;
+}
+
 std::string pythonError(const py::error_already_set& err)
 {
   return err.what();
+}
+
+PythonObject::~PythonObject()
+{
+  if (object_)
+  {
+    Gil gil;
+    object_.reset();
+  }
+}
+
+void PythonObject::create(const std::string& module, const std::string& cls, const ros::NodeHandle& nh,
+                          const std::string& who)
+{
+  ensurePython();
+  Gil gil;
+  try
+  {
+    object_ = std::make_unique<py::object>(py::module::import(module.c_str()).attr(cls.c_str())(paramsAsDict(nh)));
+  }
+  catch (const py::error_already_set& err)
+  {
+    ROS_FATAL("%s: %s", who.c_str(), pythonError(err).c_str());
+    throw std::runtime_error(who + ": " + pythonError(err));
+  }
 }
 
 }  // namespace omni_nav

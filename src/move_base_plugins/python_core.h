@@ -1,4 +1,4 @@
-// The embedded Python interpreter the omni_nav move_base plugins call into.
+// What the omni_nav move_base plugins share: the embedded Python interpreter they call into.
 //
 // One interpreter per process (move_base may load both plugins), started on the
 // first plugin's initialize(); the GIL is then released, and every call from a
@@ -9,9 +9,13 @@
 #include <pybind11/embed.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
+#include <geometry_msgs/PoseStamped.h>
 #include <ros/node_handle.h>
+#include <std_msgs/Header.h>
 
+#include <memory>
 #include <string>
+#include <vector>
 
 namespace omni_nav
 {
@@ -23,10 +27,29 @@ void ensurePython();
 /// Held while Python objects are touched.
 using Gil = py::gil_scoped_acquire;
 
+/// A planar pose (x, y, yaw) as a PoseStamped in ``header``'s frame.
+geometry_msgs::PoseStamped planarPose(const std_msgs::Header& header, const std::vector<double>& pose);
+
 /// Every parameter under ``nh``'s namespace as a Python dict (names as on the server).
 py::dict paramsAsDict(const ros::NodeHandle& nh);
 
 /// The text of the Python exception being handled (type, message).
 std::string pythonError(const py::error_already_set& err);
+
+/// A plugin's Python object: made from ``module.cls(params)`` and dropped under the GIL.
+class PythonObject
+{
+public:
+  ~PythonObject();
+
+  /// Start the interpreter if need be and make the object with the parameters under ``nh``'s
+  /// namespace; the caller holds no GIL.  Throws std::runtime_error (``who``: the Python error).
+  void create(const std::string& module, const std::string& cls, const ros::NodeHandle& nh, const std::string& who);
+
+  py::object* operator->() { return object_.get(); }
+
+private:
+  std::unique_ptr<py::object> object_;
+};
 
 }  // namespace omni_nav

@@ -27,10 +27,11 @@ import rostest
 from actionlib_msgs.msg import GoalStatus
 from move_base_msgs.msg import MoveBaseAction, MoveBaseGoal
 from nav_msgs.msg import Odometry, Path
-from std_msgs.msg import Bool, String
+from std_msgs.msg import String
 
 from omni_nav.ros import conversions as conv
 from omni_nav.ros.waiting import wait_for_clock, wait_until
+from sim_truth import SimTruth
 
 IN_THE_WALL = (4.45, -1.0, 0.0)        # inside the arena's east wall (x 4.4 ... 4.5)
 PLUGIN = 'move_base/OmniLocalPlanner'
@@ -39,33 +40,17 @@ PLUGIN = 'move_base/OmniLocalPlanner'
 class MoveBasePlugin(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.truth = None
-        cls.speed = math.inf
-        cls.track = []
-        cls.collided = False
+        cls.sim = SimTruth()
         cls.statuses = []
         cls.plans = []
         rospy.Subscriber(rospy.get_param('~plan_topic', 'move_base/OmniGlobalPlanner/plan'), Path, cls.plans.append)
-        rospy.Subscriber('simulator/ground_truth', Odometry, cls.on_truth)
-        rospy.Subscriber('simulator/collision', Bool, cls.on_collision)
         rospy.Subscriber(rospy.get_param('~status_topic', PLUGIN + '/status'), String,
                          lambda m: cls.statuses.append(m.data))
         assert wait_for_clock(), 'no /clock'
         cls.client = actionlib.SimpleActionClient('move_base', MoveBaseAction)
         assert cls.client.wait_for_server(rospy.Duration(60.0)), 'no move_base action server'
-        assert wait_until(lambda: cls.truth is not None, 20.0)
-        cls.start = cls.truth
-
-    @classmethod
-    def on_truth(cls, msg):
-        cls.truth = conv.pose2d_from_msg(msg)[1]
-        t = msg.twist.twist
-        cls.speed = math.hypot(t.linear.x, t.linear.y) + abs(t.angular.z)
-        cls.track.append((msg.header.stamp.to_sec(), cls.truth))
-
-    @classmethod
-    def on_collision(cls, msg):
-        cls.collided = cls.collided or msg.data
+        assert wait_until(lambda: cls.sim.pose is not None, 20.0)
+        cls.start = cls.sim.pose
 
     def send(self, pose, timeout_s=90.0):
         self.client.send_goal(MoveBaseGoal(target_pose=conv.pose_stamped(pose, 'map', rospy.Time.now())))
@@ -75,15 +60,13 @@ class MoveBasePlugin(unittest.TestCase):
     def assert_at(self, pose, xy_tol, yaw_tol):
         """Within the plugin's goal tolerances (xy_tolerance_m, yaw_tolerance_rad) plus what the robot
         rolls on after move_base stops commanding (< 2 cm at the controller's final speed)."""
-        self.assertLess(math.hypot(self.truth.x - pose[0], self.truth.y - pose[1]), xy_tol + 0.02, self.truth)
-        self.assertLess(abs(math.remainder(self.truth.theta - pose[2], 2 * math.pi)), yaw_tol + 0.02)
+        self.assertLess(math.hypot(self.sim.pose.x - pose[0], self.sim.pose.y - pose[1]), xy_tol + 0.02, self.sim.pose)
+        self.assertLess(abs(math.remainder(self.sim.pose.theta - pose[2], 2 * math.pi)), yaw_tol + 0.02)
 
     def drift_over(self, seconds):
-        """Largest distance [m] the robot moves from where it is over the next ``seconds`` (ROS time)."""
-        start = rospy.get_time()
-        self.assertTrue(wait_until(lambda: self.track[-1][0] >= start + seconds, seconds + 10.0))
-        held = [p for t, p in self.track if t >= start]
-        return max(math.hypot(p.x - held[0].x, p.y - held[0].y) for p in held)
+        drift = self.sim.drift_over(seconds)
+        self.assertIsNotNone(drift, 'no ground truth over %g s' % seconds)
+        return drift
 
     def tolerances(self):
         horizon = rospy.get_param('~horizon_ns', PLUGIN) + '/'
@@ -94,7 +77,7 @@ class MoveBasePlugin(unittest.TestCase):
         state, text = self.send(goal)
         self.assertEqual(state, GoalStatus.SUCCEEDED, text)
         self.assert_at(goal, *self.tolerances())
-        self.assertFalse(self.collided, 'the robot collided')
+        self.assertFalse(self.sim.collided, 'the robot collided')
         self.assertIn('clear', self.statuses)            # the VFH ran on move_base's local costmap
         self.assertTrue(self.plans and self.plans[-1].poses, 'no global plan published')
         self.assertEqual(self.plans[-1].header.frame_id, 'map')     # RViz can show it
@@ -106,23 +89,23 @@ class MoveBasePlugin(unittest.TestCase):
         state, text = self.send(goal)
         self.assertEqual(state, GoalStatus.SUCCEEDED, text)
         self.assert_at(goal, *self.tolerances())
-        self.assertFalse(self.collided)
+        self.assertFalse(self.sim.collided)
 
     def test_3_goal_in_a_wall_is_never_driven_into(self):
         if not rospy.get_param('~full', True):
             self.skipTest('~full is false')
-        self.assertTrue(wait_until(lambda: self.speed < 1e-3, 10.0))
-        before = self.truth
+        self.assertTrue(wait_until(lambda: self.sim.speed < 1e-3, 10.0))
+        before = self.sim.pose
         state, text = self.send(IN_THE_WALL)
         self.assertIn(rospy.get_param('~wall_text', 'valid plan'), text)
-        self.assertFalse(self.collided)
+        self.assertFalse(self.sim.collided)
         if rospy.get_param('~wall_outcome', 'aborted') == 'aborted':      # plugin: after move_base's recoveries
             self.assertEqual(state, GoalStatus.ABORTED, text)
-            self.assertLess(math.hypot(self.truth.x - before.x, self.truth.y - before.y), 0.05)
+            self.assertLess(math.hypot(self.sim.pose.x - before.x, self.sim.pose.y - before.y), 0.05)
         else:                                       # make_plan's tolerance moved the goal to a free pose
             self.assertEqual(state, GoalStatus.SUCCEEDED, text)
             x, y = (float(v) for v in text.split('(')[1].split(')')[0].split(','))
-            self.assertLess(math.hypot(self.truth.x - x, self.truth.y - y), self.tolerances()[0] + 0.02)
+            self.assertLess(math.hypot(self.sim.pose.x - x, self.sim.pose.y - y), self.tolerances()[0] + 0.02)
             self.assertLess(x, 4.4 - 0.2)           # short of the wall by at least the footprint
 
     def test_4_cancel_stops_the_robot(self):
@@ -130,15 +113,15 @@ class MoveBasePlugin(unittest.TestCase):
             self.skipTest('~full is false')
         goal = tuple(rospy.get_param('~goal'))
         self.client.send_goal(MoveBaseGoal(target_pose=conv.pose_stamped(goal, 'map', rospy.Time.now())))
-        start = self.truth
-        self.assertTrue(wait_until(lambda: math.hypot(self.truth.x - start.x, self.truth.y - start.y) > 0.3,
+        start = self.sim.pose
+        self.assertTrue(wait_until(lambda: math.hypot(self.sim.pose.x - start.x, self.sim.pose.y - start.y) > 0.3,
                                    30.0))
         self.client.cancel_goal()
         self.assertTrue(self.client.wait_for_result(rospy.Duration(5.0)))
         self.assertEqual(self.client.get_state(), GoalStatus.PREEMPTED)
-        self.assertTrue(wait_until(lambda: self.speed < 1e-3, 10.0), 'still moving at %.3f' % self.speed)
+        self.assertTrue(wait_until(lambda: self.sim.speed < 1e-3, 10.0), 'still moving at %.3f' % self.sim.speed)
         self.assertLess(self.drift_over(1.0), 0.02)
-        self.assertFalse(self.collided)
+        self.assertFalse(self.sim.collided)
 
     def test_5_gains_by_dynamic_reconfigure(self):
         if not rospy.get_param('~full', True):

@@ -9,51 +9,32 @@ import rostest
 from actionlib_msgs.msg import GoalStatus
 from geometry_msgs.msg import PoseStamped
 from move_base_msgs.msg import MoveBaseAction, MoveBaseActionResult, MoveBaseGoal
-from nav_msgs.msg import Odometry
-from std_msgs.msg import Bool
 
 from omni_nav.ros import conversions as conv
 from omni_nav.ros.waiting import wait_for_clock, wait_until
+from sim_truth import SimTruth
 
 
 class Navigation(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
-        cls.truth = None
-        cls.speed = math.inf
-        cls.track = []
+        cls.sim = SimTruth()
         cls.results = []
-        cls.collided = False
-        rospy.Subscriber('simulator/ground_truth', Odometry, cls.on_truth)
         rospy.Subscriber('move_base/result', MoveBaseActionResult, cls.results.append)
-        rospy.Subscriber('simulator/collision', Bool, cls.on_collision)
         cls.goal_pub = rospy.Publisher('/move_base_simple/goal', PoseStamped, queue_size=1)
         assert wait_for_clock(), 'no /clock'
         cls.client = actionlib.SimpleActionClient('move_base', MoveBaseAction)
         assert cls.client.wait_for_server(rospy.Duration(30.0)), 'no move_base action server'
-        assert wait_until(lambda: cls.truth is not None, 20.0)
-
-    @classmethod
-    def on_truth(cls, msg):
-        cls.truth = conv.pose2d_from_msg(msg)[1]
-        t = msg.twist.twist
-        cls.speed = math.hypot(t.linear.x, t.linear.y) + abs(t.angular.z)
-        cls.track.append((msg.header.stamp.to_sec(), cls.truth))
+        assert wait_until(lambda: cls.sim.pose is not None, 20.0)
 
     def wait_still(self, timeout_s=10.0):
         """Wait (ROS time) until the robot has come to rest (< 1 mm/s)."""
-        self.assertTrue(wait_until(lambda: self.speed < 1e-3, timeout_s), 'still moving at %.3f' % self.speed)
+        self.assertTrue(wait_until(lambda: self.sim.speed < 1e-3, timeout_s), 'still moving at %.3f' % self.sim.speed)
 
     def drift_over(self, seconds):
-        """Largest distance [m] the robot moves from where it is over the next ``seconds`` (ROS time)."""
-        start = rospy.get_time()
-        self.assertTrue(wait_until(lambda: self.track[-1][0] >= start + seconds, seconds + 10.0))
-        held = [p for t, p in self.track if t >= start]
-        return max(math.hypot(p.x - held[0].x, p.y - held[0].y) for p in held)
-
-    @classmethod
-    def on_collision(cls, msg):
-        cls.collided = cls.collided or msg.data
+        drift = self.sim.drift_over(seconds)
+        self.assertIsNotNone(drift, 'no ground truth over %g s' % seconds)
+        return drift
 
     def action_goal(self, pose, frame='map'):
         goal = MoveBaseGoal(target_pose=conv.pose_stamped(pose, frame, rospy.Time.now()))
@@ -62,7 +43,7 @@ class Navigation(unittest.TestCase):
         return self.client.get_state(), self.client.get_goal_status_text()
 
     def assert_at(self, pose, tol=0.12):
-        self.assertLess(math.hypot(self.truth.x - pose[0], self.truth.y - pose[1]), tol, self.truth)
+        self.assertLess(math.hypot(self.sim.pose.x - pose[0], self.sim.pose.y - pose[1]), tol, self.sim.pose)
 
     def test_1_topic_goal_around_the_obstacle(self):
         goal = (2.8, -1.2, 0.0)
@@ -73,19 +54,19 @@ class Navigation(unittest.TestCase):
         self.assertTrue(wait_until(lambda: len(self.results) > n, 60.0), 'no move_base result')
         self.assertEqual(self.results[-1].status.status, GoalStatus.SUCCEEDED, self.results[-1].status.text)
         self.assert_at(goal)
-        self.assertFalse(self.collided, 'the robot collided')
+        self.assertFalse(self.sim.collided, 'the robot collided')
 
     def test_2_action_goal_back(self):
         goal = (-2.0, -1.2, math.pi / 2)
         state, text = self.action_goal(goal)
         self.assertEqual(state, GoalStatus.SUCCEEDED, text)
         self.assert_at(goal)
-        self.assertLess(abs(math.remainder(self.truth.theta - goal[2], 2 * math.pi)), 0.12)
-        self.assertFalse(self.collided)
+        self.assertLess(abs(math.remainder(self.sim.pose.theta - goal[2], 2 * math.pi)), 0.12)
+        self.assertFalse(self.sim.collided)
 
     def test_3_unreachable_and_bad_goals_abort_with_a_reason(self):
         self.wait_still()
-        before = self.truth
+        before = self.sim.pose
         state, text = self.action_goal((9.0, 9.0, 0.0))
         self.assertEqual(state, GoalStatus.ABORTED)
         self.assertIn('outside the map', text)
@@ -95,14 +76,14 @@ class Navigation(unittest.TestCase):
         state, text = self.action_goal((0.0, 0.0, 0.0), frame='no_such_frame')
         self.assertEqual(state, GoalStatus.ABORTED)
         self.assertIn('no transform', text)
-        self.assertLess(math.hypot(self.truth.x - before.x, self.truth.y - before.y), 0.05)
+        self.assertLess(math.hypot(self.sim.pose.x - before.x, self.sim.pose.y - before.y), 0.05)
         self.assertLess(self.drift_over(0.5), 0.01)
 
     def test_4_cancel_stops_the_robot(self):
         self.client.send_goal(MoveBaseGoal(target_pose=conv.pose_stamped((2.8, -1.2, 0.0), 'map',
                                                                          rospy.Time.now())))
-        start = self.truth
-        self.assertTrue(wait_until(lambda: math.hypot(self.truth.x - start.x, self.truth.y - start.y) > 0.3,
+        start = self.sim.pose
+        self.assertTrue(wait_until(lambda: math.hypot(self.sim.pose.x - start.x, self.sim.pose.y - start.y) > 0.3,
                                    20.0))
         self.client.cancel_goal()
         self.assertTrue(self.client.wait_for_result(rospy.Duration(5.0)))
