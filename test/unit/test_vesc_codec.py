@@ -100,9 +100,13 @@ def test_long_frames_and_firmware_rejections():
     assert codec.FrameDecoder().feed(bad) == []
     # Length 0 and length above PACKET_MAX_PL_LEN are invalid.
     assert codec.FrameDecoder().feed(b'\x02\x00\x00\x00\x03') == []
-    assert codec.FrameDecoder().feed(codec.frame(bytes(600))) == []
+    too_long = b'\x03' + struct.pack('>H', 600) + bytes(600) + struct.pack('>H', codec.crc16(bytes(600))) + b'\x03'
+    assert codec.FrameDecoder().feed(too_long) == []
+    assert codec.FrameDecoder().feed(codec.frame(bytes(512))) == [bytes(512)]
     with pytest.raises(codec.CodecError):
         codec.frame(b'')
+    with pytest.raises(codec.CodecError, match='at most 512'):      # the firmware would drop it
+        codec.frame(bytes(513))
 
 
 def test_split_delivery():
@@ -153,3 +157,17 @@ def test_corrupted_frames_are_rejected(payload, where, bit):
 def test_set_rpm_round_trip(erpm):
     payload = codec.FrameDecoder().feed(codec.frame(codec.set_rpm(erpm)))[0]
     assert struct.unpack('>i', payload[1:])[0] == erpm
+
+
+def test_a_late_reply_is_not_credited_to_another_wheel():
+    from omni_nav.vesc.drive import Endpoint
+    port = object()
+    usb, can_1, can_2 = Endpoint(port), Endpoint(port, 1), Endpoint(port, 2)
+    behind = {1, 2}
+    assert can_1.owns(codec.Values(controller_id=1), behind)
+    assert not can_1.owns(codec.Values(controller_id=2), behind)     # wheel 2's reply, late
+    assert not usb.owns(codec.Values(controller_id=1), behind)       # a CAN wheel's, late
+    assert usb.owns(codec.Values(controller_id=0), behind)
+    assert can_2.owns(codec.Values(), behind)                        # no controller_id sent: taken
+    reply = codec.decode_values(codec.encode_values(codec.Values(controller_id=2, v_in=24.0)))
+    assert reply.controller_id == 2 and can_2.owns(reply, behind) and not can_1.owns(reply, behind)

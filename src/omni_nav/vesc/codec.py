@@ -1,7 +1,8 @@
 """VESC packet codec: framing, CRC-16/XMODEM, commands and replies (bytes only).
 
 Framing (vedderb/bldc comm/packet.c): start 0x02 + 1-byte length (payload
-<= 255), 0x03 + 2-byte length (256..65535) or 0x04 + 3-byte length; the
+<= 255), 0x03 + 2-byte length (256..65535) or 0x04 + 3-byte length (never
+valid below the firmware's 512-byte PACKET_MAX_PL_LEN, so never framed here); the
 payload; CRC-16/XMODEM of the payload, big-endian; end byte 0x03.  The
 streaming decoder follows the firmware: on any invalid frame it moves one
 byte forward and tries again.  All integers are big-endian two's
@@ -62,18 +63,14 @@ def crc16(data):
 
 
 def frame(payload):
-    """Wrap a payload in the VESC framing."""
+    """Wrap a payload in the VESC framing; the firmware takes at most MAX_PAYLOAD bytes."""
     n = len(payload)
     if n == 0:
         raise CodecError('an empty payload cannot be framed')
-    if n <= 255:
-        head = bytes((0x02, n))
-    elif n <= 0xFFFF:
-        head = bytes((0x03,)) + struct.pack('>H', n)
-    elif n <= 0xFFFFFF:
-        head = bytes((0x04,)) + struct.pack('>I', n)[1:]
-    else:
-        raise CodecError('payload of %d bytes is too long' % n)
+    if n > MAX_PAYLOAD:
+        raise CodecError('payload of %d bytes: the firmware takes at most %d (PACKET_MAX_PL_LEN)'
+                         % (n, MAX_PAYLOAD))
+    head = bytes((0x02, n)) if n <= 255 else bytes((0x03,)) + struct.pack('>H', n)
     return head + bytes(payload) + struct.pack('>H', crc16(payload)) + b'\x03'
 
 

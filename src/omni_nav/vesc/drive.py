@@ -30,6 +30,19 @@ class Endpoint:
     def wrap(self, payload):
         return payload if self.can_id is None else codec.forward_can(self.can_id, payload)
 
+    def owns(self, values, can_ids_on_port):
+        """Whether a GET_VALUES reply (codec.Values) comes from this wheel's VESC.
+
+        A CAN-forwarded reply carries no source id in its framing, so a late reply to an earlier
+        request on the same port looks like an answer to this one: the reply's controller_id
+        must be this wheel's CAN id, or, for the USB VESC, none of the CAN ids behind its port.
+        """
+        if values.controller_id is None:
+            return True                    # firmware that does not send it: nothing to check
+        if self.can_id is not None:
+            return values.controller_id == self.can_id
+        return values.controller_id not in can_ids_on_port
+
 
 class WheelCommander:
     """Turns twists into per-wheel ERPM commands and sends them."""

@@ -128,10 +128,17 @@ class VescDriverNode:
         if reply is None:
             return None
         try:
-            return codec.decode_values(reply)
+            values = codec.decode_values(reply)
         except codec.CodecError as err:
             rospy.logwarn_throttle(2.0, 'vesc_driver: bad GET_VALUES reply: %s' % err)
             return None
+        behind = {e.can_id for e in self.endpoints if e.transport is endpoint.transport and e.can_id is not None}
+        if not endpoint.owns(values, behind):
+            rospy.logwarn_throttle(2.0, 'vesc_driver: GET_VALUES reply from controller %d where %s was asked '
+                                   '(a late reply); dropped' % (values.controller_id, endpoint.can_id
+                                                                if endpoint.can_id is not None else 'the USB VESC'))
+            return None
+        return values
 
     def telemetry_loop(self, rate_hz):
         rate = rospy.Rate(rate_hz)
