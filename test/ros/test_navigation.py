@@ -76,6 +76,12 @@ class Navigation(unittest.TestCase):
         state, text = self.action_goal((0.0, 0.0, 0.0), frame='no_such_frame')
         self.assertEqual(state, GoalStatus.ABORTED)
         self.assertIn('no transform', text)
+        zero = conv.pose_stamped((1.0, 0.0, 0.0), 'map', rospy.Time.now())
+        zero.pose.orientation.w = 0.0                      # (0, 0, 0, 0): no orientation at all
+        self.client.send_goal(MoveBaseGoal(target_pose=zero))
+        self.assertTrue(self.client.wait_for_result(rospy.Duration(60.0)))
+        self.assertEqual(self.client.get_state(), GoalStatus.ABORTED)
+        self.assertIn('zero quaternion', self.client.get_goal_status_text())
         self.assertLess(math.hypot(self.sim.pose.x - before.x, self.sim.pose.y - before.y), 0.05)
         self.assertLess(self.drift_over(0.5), 0.01)
 

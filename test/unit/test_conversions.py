@@ -41,3 +41,15 @@ def test_transform():
     tf = conv.transform_msg((1.0, 2.0, math.pi), 'map', 'base_link', rospy.Time(0))
     assert tf.child_frame_id == 'base_link'
     assert abs(tf.transform.rotation.z) == pytest.approx(1.0)
+
+
+def test_yaw_of_unnormalised_and_zero_quaternions():
+    from omni_nav.core.geometry import quaternion_from_yaw, yaw_from_quaternion
+    assert yaw_from_quaternion(0.0, 0.0, 1.0, 1.0) == pytest.approx(math.pi / 2)       # issue 14: was 116 deg
+    assert yaw_from_quaternion(0.0, 0.0, 0.1, 0.1) == pytest.approx(math.pi / 2)       # was 1.4 deg
+    for yaw in (-3.0, -1.0, 0.0, 0.5, 2.9):
+        q = quaternion_from_yaw(yaw)
+        assert yaw_from_quaternion(*q) == pytest.approx(yaw)
+        assert yaw_from_quaternion(*(7.5 * c for c in q)) == pytest.approx(yaw)
+    assert math.isnan(yaw_from_quaternion(0.0, 0.0, 0.0, 0.0))
+    assert math.isnan(yaw_from_quaternion(0.0, 0.0, math.nan, 1.0))

@@ -34,8 +34,16 @@ def body_to_world(twist_body, theta_rad):
 
 
 def yaw_from_quaternion(x, y, z, w):
-    """Yaw (rotation about z) of a unit quaternion."""
-    return math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
+    """Yaw (rotation about z) of a quaternion of any length; NaN for a zero or non-finite one.
+
+    RViz and hand-written goals are not always unit quaternions: (0, 0, 1, 1) is 90 degrees.
+    atan2(2 (wz + xy), w^2 + x^2 - y^2 - z^2) scales both arguments by the squared norm, so the
+    yaw needs no normalisation (for a unit quaternion the second is 1 - 2 (y^2 + z^2)).
+    """
+    norm2 = x * x + y * y + z * z + w * w
+    if not (math.isfinite(norm2) and norm2 > 1e-12):
+        return math.nan
+    return math.atan2(2.0 * (w * z + x * y), w * w + x * x - y * y - z * z)
 
 
 def quaternion_from_yaw(yaw_rad):

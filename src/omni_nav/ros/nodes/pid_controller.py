@@ -44,6 +44,7 @@ from omni_nav.ros.params import get_float, run_node
 from omni_nav.ros.waiting import Ticker
 
 STALE = 'stale_pose'
+GAIN_MAX = 20.0           # cfg/PositionController.cfg's upper limit of every gain
 
 
 class PidControllerNode:
@@ -53,8 +54,12 @@ class PidControllerNode:
         robot = load_robot(rospy.get_param('~robot', 'omni'))
         for axis, name in enumerate(AXES):
             for gain, values in (('kp', robot.kp), ('ki', robot.ki), ('kd', robot.kd)):
-                if not rospy.has_param('~%s_%s' % (gain, name)):
-                    rospy.set_param('~%s_%s' % (gain, name), values[axis])
+                key = '%s_%s' % (gain, name)
+                if not rospy.has_param('~' + key):
+                    rospy.set_param('~' + key, values[axis])
+                # A text, NaN or negative gain stops the node with its name (dynamic_reconfigure
+                # would raise a TypeError on a text and clamp a negative gain to 0, a dead axis).
+                get_float(key, values[axis], minimum=0.0, maximum=GAIN_MAX)
         self.frame_id = rospy.get_param('~frame_id', 'map')
         self.pose_timeout = get_float('pose_timeout', ControllerParams.pose_timeout_s, minimum=0.001)
         self.speed_limit_timeout = get_float('speed_limit_timeout', 0.5, minimum=0.01)

@@ -24,7 +24,7 @@ checked against the world; collisions are published and logged.  With
 | ~latency | 0.0 | delay of pose and scan [s] |
 | ~cmd_timeout | 0.5 | no cmd_vel for this long [s] -> the plant is commanded zero |
 | ~lockstep | false | sim time only: the clock waits for the stack's answers (sim.lockstep) |
-| ~lockstep_timeout | 0.5 | the longest the clock waits for one answer [s, wall time] |
+| ~lockstep_timeout | 2.0 | the longest the clock waits for one answer [s, wall time]: a replan on a loaded machine can take more than 0.5 s |
 | ~control_rate, ~nav_rate | 100.0, 10.0 | lockstep: pid_controller's and spatial_horizon's rates [Hz] |
 | ~frame_id, ~base_frame, ~laser_frame | map, base_link, laser | frames |
 | ~hardware | none | none: cmd_vel drives the black-box plant; emulated: four emulated VESCs on ptys |
@@ -147,7 +147,7 @@ class SimulatorNode:
         self.answered = threading.Condition()
         self.gates = {}
         if self.sim_time and rospy.get_param('~lockstep', False):
-            self.lockstep_timeout = get_float('lockstep_timeout', 0.5, minimum=0.01)
+            self.lockstep_timeout = get_float('lockstep_timeout', 2.0, minimum=0.01)
             self.gates = {'cmd_vel': Gate('cmd_vel', 1.0 / get_float('control_rate', 100.0, minimum=1.0)),
                           'local_costmap': Gate('local_costmap', self.scan_period),
                           'subgoal': Gate('subgoal', 1.0 / get_float('nav_rate', 10.0, minimum=1.0)),

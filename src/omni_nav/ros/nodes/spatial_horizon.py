@@ -198,6 +198,9 @@ class SpatialHorizonNode:
         self.finish(outcome, text)
 
     def target_of(self, msg):
+        q = msg.pose.orientation
+        if not q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w > 1e-12:
+            raise GoalAborted('goal orientation is a zero quaternion (%g, %g, %g, %g)' % (q.x, q.y, q.z, q.w))
         pose = conv.pose2d_from_msg(msg)[1]
         if not pose.is_finite():
             raise GoalAborted('goal is not finite: %r' % (tuple(pose),))

@@ -1,0 +1,26 @@
+#!/usr/bin/env python3
+"""rostest: a bad gain on the parameter server stops pid_controller at start-up with a message that
+names it (exit code 2), instead of a traceback or a silently clamped, dead axis."""
+import subprocess
+import unittest
+
+import rospy
+import rostest
+
+BAD = [('abc', 'must be a number'), ('.nan', 'must be finite'), ('-1.0', 'must be >= 0'), ('25.0', 'must be <= 20')]
+
+
+class BadParams(unittest.TestCase):
+    def test_bad_gains_stop_the_controller_with_their_name(self):
+        for k, (value, message) in enumerate(BAD):
+            with self.subTest(value=value):
+                out = subprocess.run(['rosrun', 'omni_nav', 'pid_controller', '__name:=pid_bad_%d' % k,
+                                      '_kp_y:=%s' % value], capture_output=True, text=True, timeout=60)
+                self.assertEqual(out.returncode, 2, out.stderr[-600:])
+                self.assertIn('~kp_y %s' % message, out.stderr + out.stdout)
+                self.assertNotIn('Traceback', out.stderr)
+
+
+if __name__ == '__main__':
+    rospy.init_node('test_bad_params')
+    rostest.rosrun('omni_nav', 'bad_params', BadParams)
