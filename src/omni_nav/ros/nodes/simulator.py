@@ -24,7 +24,7 @@ checked against the world; collisions are published and logged.  With
 | ~latency | 0.0 | delay of pose and scan [s] |
 | ~cmd_timeout | 0.5 | no cmd_vel for this long [s] -> the plant is commanded zero |
 | ~lockstep | false | sim time only: the clock waits for the stack's answers (sim.lockstep) |
-| ~lockstep_timeout | 2.0 | the longest the clock waits for one answer [s, wall time]: a replan on a loaded machine can take more than 0.5 s |
+| ~lockstep_timeout | 2.0 | the longest the clock waits for one answer [s, wall time]; loaded replans take > 0.5 s |
 | ~control_rate, ~nav_rate | 100.0, 10.0 | lockstep: pid_controller's and spatial_horizon's rates [Hz] |
 | ~frame_id, ~base_frame, ~laser_frame | map, base_link, laser | frames |
 | ~hardware | none | none: cmd_vel drives the black-box plant; emulated: four emulated VESCs on ptys |
