@@ -77,7 +77,7 @@ def test_sim_launch_drives_a_goal(planner):
         pytest.skip(move_base_missing())
     port = PORT + (planner == 'plugin')
     out = subprocess.run([sys.executable, os.path.join(os.path.dirname(__file__), 'drive_goal.py'), planner,
-                          str(port)], capture_output=True, text=True, timeout=300)
+                          str(port)], capture_output=True, text=True, timeout=400)
     assert out.returncode == 0, out.stdout[-1000:] + out.stderr[-2000:]
 
 

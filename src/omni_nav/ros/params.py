@@ -63,6 +63,12 @@ def stack_params_from_ros():
         raise ParamError(str(err)) from None
 
 
+def shutting_down():
+    """True from the moment a shutdown is asked for: rospy closes the publishers before
+    is_shutdown() turns true, so a publish can fail in between."""
+    return rospy.is_shutdown() or rospy.core.is_shutdown_requested()
+
+
 def run_node(name, factory):
     """init_node, build the node with ``factory()``, spin; exit cleanly on errors."""
     rospy.init_node(name)

@@ -40,7 +40,7 @@ from omni_nav.core.position_controller import (AXES, MOVING, ControllerParams, P
                                                params_from_config, write_config)
 from omni_nav.core.robot import load_robot
 from omni_nav.ros import conversions as conv
-from omni_nav.ros.params import get_float, run_node
+from omni_nav.ros.params import get_float, run_node, shutting_down
 from omni_nav.ros.waiting import Ticker
 
 STALE = 'stale_pose'
@@ -108,8 +108,9 @@ class PidControllerNode:
             except rospy.ROSInterruptException:
                 return
             except rospy.ROSException:
-                if not rospy.is_shutdown():              # publishers close during shutdown
+                if not shutting_down():                  # publishers close during shutdown
                     raise
+                return
 
     def on_reconfigure(self, config, _level):
         try:

@@ -63,7 +63,7 @@ from std_msgs.msg import Bool
 from omni_nav.core.kinematics import Kinematics
 from omni_nav.core.robot import load_robot
 from omni_nav.ros import conversions as conv
-from omni_nav.ros.params import ParamError, get_float, get_floats, run_node
+from omni_nav.ros.params import ParamError, get_float, get_floats, run_node, shutting_down
 from omni_nav.sim.faults import DelayLine, Faults
 from omni_nav.sim.lidar import LidarSpec
 from omni_nav.sim.lockstep import Gate, is_instant
@@ -220,9 +220,8 @@ class SimulatorNode:
     def loop(self):
         try:
             self._loop()
-        except rospy.ROSException as err:
-            # Publishers close before is_shutdown() turns true during shutdown.
-            if 'closed topic' not in str(err):
+        except rospy.ROSException:
+            if not shutting_down():                 # a publish during shutdown fails: not an error
                 raise
 
     def _loop(self):
