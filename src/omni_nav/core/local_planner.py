@@ -12,8 +12,8 @@ nodes and the headless runner.  move_base owns global planning here: every
 ``compute`` returns False (with a zero command) whenever the stack cannot
 drive on: the VFH is stuck, the horizon wants a new plan (path blocked, robot
 off the path, no progress), or the robot made no progress towards the goal
-for ``stall_timeout_s`` over all plans (core.navigation.Subgoals).  move_base then does what it does
-for any local planner: it replans, and after ``controller_patience`` runs its
+for ``stall_timeout_s`` over all plans (core.navigation.Subgoals).  move_base
+then does what it does for any local planner: it replans, and after ``controller_patience`` runs its
 recovery behaviours and finally aborts the goal.  Once stalled, the plugin
 keeps failing until the goal changes, because any success would reset
 move_base's recovery index and the goal would never end.
