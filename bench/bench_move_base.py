@@ -23,6 +23,7 @@ import time
 
 import numpy as np
 
+from bench_agreement import world_file
 from bench_common import header, shared_dir
 
 PORT = 11397
@@ -54,13 +55,6 @@ def stop(proc):
 
 # -- 1 and 2: BARN in plugin mode ---------------------------------------------------------------
 
-def barn_world_file(index, folder):
-    path = os.path.join(folder, 'world_barn_%d.yaml' % index)
-    with open(path, 'w') as f:
-        f.write('barn: %d\nbarn_dir: %s\n' % (index, os.path.join(shared_dir(), 'benchmarks', 'barn')))
-    return path
-
-
 def plugin_run(index):
     """One BARN world in plugin mode; a dict of the outcome and the timing samples."""
     import actionlib
@@ -77,7 +71,7 @@ def plugin_run(index):
     case = load_barn(index, os.path.join(shared_dir(), 'benchmarks', 'barn'))
     with tempfile.TemporaryDirectory() as folder:
         proc = launch(['omni_nav', 'sim.launch', 'planner:=plugin', 'robot:=mecanum', 'kp:=2.0',
-                       'world_file:=%s' % barn_world_file(index, folder)])
+                       'world_file:=%s' % world_file('barn_%d' % index, folder)])
         try:
             time.sleep(3.0)
             rospy.init_node('omni_nav_bench_move_base', disable_signals=True)

@@ -29,6 +29,7 @@ Topics: subscribes ``pose`` / ``odom``, ``local_costmap`` (and its ``_updates``)
 publishes ``subgoal`` (PoseStamped), ``~global_plan`` (Path), ``~status``
 (String).  Action server ``move_base``.
 """
+import math
 import threading
 
 import actionlib
@@ -198,10 +199,11 @@ class SpatialHorizonNode:
         self.finish(outcome, text)
 
     def target_of(self, msg):
-        q = msg.pose.orientation
-        if not q.x * q.x + q.y * q.y + q.z * q.z + q.w * q.w > 1e-12:
-            raise GoalAborted('goal orientation is a zero quaternion (%g, %g, %g, %g)' % (q.x, q.y, q.z, q.w))
         pose = conv.pose2d_from_msg(msg)[1]
+        if math.isfinite(pose.x) and math.isfinite(pose.y) and not math.isfinite(pose.theta):
+            q = msg.pose.orientation          # yaw_from_quaternion: NaN for a zero or non-finite one
+            raise GoalAborted('goal orientation (%g, %g, %g, %g) is a zero quaternion or not finite'
+                              % (q.x, q.y, q.z, q.w))
         if not pose.is_finite():
             raise GoalAborted('goal is not finite: %r' % (tuple(pose),))
         try:
