@@ -12,5 +12,6 @@
     <param if="$(eval kp != '')" name="kp_x" value="$(arg kp)"/>
     <param if="$(eval kp != '')" name="kp_y" value="$(arg kp)"/>
     <param if="$(eval kp != '')" name="kp_theta" value="$(arg kp)"/>
+    <param if="$(eval kp != '')" name="gains_robot" value="$(arg robot)"/>
   </node>
 </launch>

@@ -1,11 +1,15 @@
 #!/usr/bin/env python3
 """rostest: a bad gain on the parameter server stops pid_controller at start-up with a message that
-names it (exit code 2), instead of a traceback or a silently clamped, dead axis."""
+names it (exit code 2), instead of a traceback or a silently clamped, dead axis; another robot's gains
+left on a running master are replaced by this robot's."""
+import signal
 import subprocess
 import unittest
 
 import rospy
 import rostest
+
+from omni_nav.core.robot import load_robot
 
 BAD = [('abc', 'must be a number'), ('.nan', 'must be finite'), ('-1.0', 'must be >= 0'), ('25.0', 'must be <= 20')]
 
@@ -19,6 +23,19 @@ class BadParams(unittest.TestCase):
                 self.assertEqual(out.returncode, 2, out.stderr[-600:])
                 self.assertIn('~kp_y %s' % message, out.stderr + out.stdout)
                 self.assertNotIn('Traceback', out.stderr)
+
+    def test_another_robots_gains_on_the_master_are_replaced(self):
+        rospy.set_param('/pid_switch/gains_robot', 'omni')        # the omni robot ran before, tuned
+        rospy.set_param('/pid_switch/kp_x', 7.5)
+        node = subprocess.Popen(['rosrun', 'omni_nav', 'pid_controller', '__name:=pid_switch', '_robot:=mecanum'],
+                                stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+        try:
+            rospy.wait_for_service('/pid_switch/set_parameters', 30.0)       # up, gains seeded
+            self.assertEqual(rospy.get_param('/pid_switch/gains_robot'), 'mecanum')
+            self.assertEqual(rospy.get_param('/pid_switch/kp_x'), load_robot('mecanum').kp[0])
+        finally:
+            node.send_signal(signal.SIGINT)
+            node.wait(30)
 
 
 if __name__ == '__main__':

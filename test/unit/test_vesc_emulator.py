@@ -163,6 +163,11 @@ def test_commander_streams_limits_and_stops(bus):
     assert np.all(cmd.tick(now=1.03) == 0.0)
     cmd.set_estop(False)
     assert np.any(cmd.tick(now=1.04) != 0.0)
+    # One wheel's VESC lost: zero on all four (three wheels cannot follow the twist), back after.
+    cmd.set_lost([2])
+    assert np.all(cmd.tick(now=1.045) == 0.0)
+    cmd.set_lost([])
+    assert np.all(cmd.tick(now=1.05) != 0.0)
     # Too fast: all wheels scaled by one factor, the direction kept.
     fast = cmd.erpm_for((5.0, 5.0, 0.0))
     assert np.max(np.abs(fast)) == pytest.approx(robot.max_wheel_rad_s * robot.motor.erpm_per_rad_s)

@@ -17,6 +17,7 @@ import numpy as np
 
 from omni_nav.core.local_costmap import LocalCostmap
 from omni_nav.core.navigation import NavigationStack, NavParams
+from omni_nav.core.pose_watchdog import PoseWatchdog
 from omni_nav.core.position_controller import REACHED, ControllerParams, PositionController
 from omni_nav.sim.faults import DelayLine, Faults
 from omni_nav.sim.simulation import Simulation
@@ -109,6 +110,7 @@ class _Host:
         self.pose = None
         self.pose_time = -math.inf
         self.nav = scenario.nav
+        self.watchdog = PoseWatchdog(scenario.controller_params().pose_timeout_s, 1.0 / CONTROL_RATE_HZ)
         if self.nav is None:
             self.controller = PositionController(scenario.controller_params())
             self.controller.set_waypoints(scenario.waypoints)
@@ -124,8 +126,9 @@ class _Host:
     def aborted(self):
         return self.stack is not None and self.stack.aborted
 
-    def on_pose(self, pose, now):
+    def on_pose(self, pose, stamp, now):
         self.pose, self.pose_time = pose, now
+        self.watchdog.note(stamp, now)
 
     def on_scan(self, ranges, laser_pose, stamp, spec, now):
         if self.stack is None or ranges is None or self.pose is None:
@@ -145,7 +148,7 @@ class _Host:
         self.stack.nav_tick(self.pose, now)
 
     def on_control_tick(self, now, dt):
-        if self.pose is None or now - self.pose_time > self.controller.params.pose_timeout_s:
+        if self.watchdog.stale(now):
             return np.zeros(3), None
         out = self.controller.update(self.pose, dt)
         return out.cmd_body, out
@@ -214,7 +217,7 @@ def run_scenario(scenario):
                 delay.push(t, ('scan', (ranges, sim.laser_pose())))
         for captured, (kind, item) in delay.pop_ready(t):
             if kind == 'pose':
-                host.on_pose(item, t)
+                host.on_pose(item, captured, t)
             else:
                 host.on_scan(item[0], item[1], captured, spec, t)
         if name == 'nav':

@@ -9,6 +9,11 @@ open-loop with SET_DUTY = ERPM / (KV x v_in x pole pairs), so a position
 controller can still creep onto its goal; ``brake`` sends SET_RPM 0 as the
 firmware would do anyway.  A counter tells how often it happened.  Commands stream at a fixed rate; no
 cmd_vel for ``cmd_timeout_s`` or a latched e-stop commands zero.
+
+A wheel whose VESC is lost (its port gone, or no telemetry reply for
+``wheel_timeout_s``) commands zero on *every* wheel: a four-wheel
+omnidirectional base on three wheels cannot follow the twist (eq. 4.8 needs
+all four rollers) and would veer.  Driving resumes once every wheel is back.
 """
 import math
 from dataclasses import dataclass
@@ -66,6 +71,11 @@ class WheelCommander:
         self.below_min_count = 0
         self.scaled_count = 0
         self.last_erpm = np.zeros(len(self.endpoints))
+        self.lost = ()                     # indices of the wheels whose VESC is lost
+
+    def set_lost(self, lost):
+        """The wheels whose VESC is lost; any -> every wheel is commanded zero."""
+        self.lost = tuple(sorted(lost))
 
     def set_twist(self, twist, now):
         """A new cmd_vel; non-finite values are refused (ValueError)."""
@@ -100,12 +110,12 @@ class WheelCommander:
         return out
 
     def active_twist(self, now):
-        if self.estop or now - self.twist_time > self.cmd_timeout_s:
+        if self.estop or self.lost or now - self.twist_time > self.cmd_timeout_s:
             return np.zeros(3)
         return self.twist
 
     def tick(self, now):
-        """Send one command to every wheel; returns the ERPM sent."""
+        """Send one command to every wheel (zero to all while one is lost); returns the ERPM sent."""
         erpm = self.erpm_for(self.active_twist(now))
         for endpoint, payload in zip(self.endpoints, self.commands_for(erpm)):
             endpoint.transport.send(endpoint.wrap(payload))

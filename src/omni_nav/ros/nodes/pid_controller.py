@@ -2,13 +2,16 @@
 
 A 100 Hz loop, independent of the pose callback (section 5.1.2), runs the
 three PIDs on the newest pose and publishes the body-frame ``cmd_vel``.
-No pose for ``~pose_timeout`` (50 ms) -> zero velocity until poses return.
+The zero command goes out no later than ``~pose_timeout`` (50 ms) after the
+newest pose was made (its header stamp; core.pose_watchdog), and the robot
+drives again with the next fresh pose.
 
 | parameter | default | meaning |
 |---|---|---|
-| ~robot | omni | robot YAML: initial gains when kp_x, ... are not set |
+| ~robot | omni | robot YAML: initial gains when kp_x, ... are not set (or were another robot's) |
+| ~gains_robot | (this robot) | the robot the kp_x, ... on the server belong to |
 | ~rate | 100.0 | control timer [Hz] |
-| ~pose_timeout | 0.05 | stop when the newest pose is older than this [s] |
+| ~pose_timeout | 0.05 | the zero command is out by this long after the newest pose's stamp [s] |
 | ~frame_id | map | frame of poses and set-points (empty set-point frame = this) |
 | ~clicked_point_waypoints | true | RViz "Publish Point" appends a waypoint (the thesis's joystick) |
 | ~trajectory_length | 600 | poses kept in ``~trajectory`` (sampled at 5 Hz) |
@@ -27,6 +30,7 @@ latched: the waypoint being approached, whenever it changes).
 import collections
 import math
 import threading
+import time
 
 import rospy
 from dynamic_reconfigure.server import Server
@@ -36,11 +40,12 @@ from std_msgs.msg import Float64, String
 
 from omni_nav.cfg import PositionControllerConfig
 from omni_nav.core.geometry import Pose2D
+from omni_nav.core.pose_watchdog import PoseWatchdog
 from omni_nav.core.position_controller import (AXES, MOVING, ControllerParams, PositionController,
                                                params_from_config, write_config)
 from omni_nav.core.robot import load_robot
 from omni_nav.ros import conversions as conv
-from omni_nav.ros.params import get_float, run_node, shutting_down
+from omni_nav.ros.params import ParamError, get_float, run_node, shutting_down
 from omni_nav.ros.waiting import Ticker
 
 STALE = 'stale_pose'
@@ -52,6 +57,7 @@ class PidControllerNode:
 
     def __init__(self):
         robot = load_robot(rospy.get_param('~robot', 'omni'))
+        self.forget_other_robots_gains(robot.name)
         for axis, name in enumerate(AXES):
             for gain, values in (('kp', robot.kp), ('ki', robot.ki), ('kd', robot.kd)):
                 key = '%s_%s' % (gain, name)
@@ -65,9 +71,13 @@ class PidControllerNode:
         self.speed_limit_timeout = get_float('speed_limit_timeout', 0.5, minimum=0.01)
         self.speed_limit = (math.inf, -math.inf)      # (limit, receive time)
         rate = get_float('rate', 100.0, minimum=1.0, maximum=1000.0)
+        if not 1.0 / rate < self.pose_timeout:
+            raise ParamError('~pose_timeout (%g s) must be longer than the control period (%g s)'
+                             % (self.pose_timeout, 1.0 / rate))
         self.lock = threading.Lock()
+        self.fresh_pose = threading.Condition(self.lock)
         self.pose = None
-        self.pose_time = None
+        self.watchdog = PoseWatchdog(self.pose_timeout, 1.0 / rate)
         self.last_tick = None
         self.status = None
         self.controller = PositionController(ControllerParams(kp=robot.kp, ki=robot.ki, kd=robot.kd))
@@ -95,6 +105,24 @@ class PidControllerNode:
         threading.Thread(target=self.control_loop, name='control_loop', daemon=True).start()
         rospy.Timer(rospy.Duration(0.2), self.on_trajectory_timer)
 
+    @staticmethod
+    def forget_other_robots_gains(robot):
+        """Gains left on a running master by another robot's controller are not this robot's.
+
+        ``~gains_robot`` names the robot the gains on the server belong to (controller.launch sets
+        it with an explicit ``kp``); when it names another robot, they are deleted and this robot's
+        YAML seeds them again.
+        """
+        owner = rospy.get_param('~gains_robot', robot)
+        if owner != robot:
+            for gain in ('kp', 'ki', 'kd'):
+                for name in AXES:
+                    if rospy.has_param('~%s_%s' % (gain, name)):
+                        rospy.delete_param('~%s_%s' % (gain, name))
+            rospy.loginfo('pid_controller: gains of the %s robot on the parameter server replaced by '
+                          "the %s robot's", owner, robot)
+        rospy.set_param('~gains_robot', robot)
+
     def control_loop(self):
         """The control timer of section 5.1.2, ticking at multiples of the period (ROS time), in
         phase with the simulator's clock and the headless runner."""
@@ -105,6 +133,8 @@ class PidControllerNode:
                 self.on_timer(None)
             except rospy.ROSTimeMovedBackwardsException:
                 self.last_tick = None                   # the simulation restarted
+                with self.lock:
+                    self.watchdog.reset()
             except rospy.ROSInterruptException:
                 return
             except rospy.ROSException:
@@ -137,8 +167,10 @@ class PidControllerNode:
             return
         if not self.frame_ok(frame_id, 'pose'):
             return
-        with self.lock:
-            self.pose, self.pose_time = pose, rospy.get_time()
+        with self.fresh_pose:
+            self.pose = pose
+            self.watchdog.note(msg.header.stamp.to_sec(), rospy.get_time())
+            self.fresh_pose.notify_all()
 
     def set_targets(self, frame_id, poses, what):
         if not self.frame_ok(frame_id, what):
@@ -192,19 +224,43 @@ class PidControllerNode:
             self.status = status
             self.status_pub.publish(String(data=status))
 
+    def newest_pose(self, now):
+        """The newest pose, or None when it is stale at ``now``.
+
+        Before a first stale verdict the pose thread gets half a period (ROS and wall time) to
+        deliver a pose already on its socket: a loaded host reads ``/clock`` ahead of it.
+        """
+        grace_end = time.monotonic() + 0.5 * self.period
+        with self.fresh_pose:
+            while (self.watchdog.stale(now) and self.pose is not None and self.status != STALE and time.monotonic() < grace_end
+                   and rospy.get_time() < now + 0.5 * self.period and not rospy.is_shutdown()):
+                self.fresh_pose.wait(0.001)
+            return None if self.watchdog.stale(now) else self.pose
+
+    def warn_stale(self):
+        delay = self.watchdog.transport_delay
+        if delay > self.pose_timeout:
+            why = 'poses arrive %.0f ms after their stamp (transport latency, or a clock offset ' \
+                  'between hosts)' % (delay * 1e3)
+        else:
+            why = 'no pose for %.0f ms' % (self.watchdog.age(rospy.get_time()) * 1e3)
+        rospy.logwarn_throttle(1.0, 'pid_controller: %s, stopping' % why)
+
     def on_timer(self, event):
         now = rospy.get_time()
         dt = (now - self.last_tick) if self.last_tick is not None else 0.0
         self.last_tick = now
-        with self.lock:
-            pose, pose_time = self.pose, self.pose_time
-        if pose is None or now - pose_time > self.pose_timeout:
+        pose = self.newest_pose(now)
+        if pose is None:
             self.cmd_pub.publish(conv.twist_msg((0.0, 0.0, 0.0)))
-            if pose is not None:
-                rospy.logwarn_throttle(1.0, 'pid_controller: pose older than %.0f ms, stopping'
-                                       % (self.pose_timeout * 1e3))
-            self.publish_status(STALE if pose is not None else self.controller.status)
+            if self.pose is not None:
+                self.warn_stale()
+            self.publish_status(STALE if self.pose is not None else self.controller.status)
             return
+        if self.watchdog.clock_ahead:
+            rospy.logwarn_throttle(10.0, 'pid_controller: pose stamps are %.0f ms ahead of this '
+                                   'host\'s clock; ageing poses from their arrival'
+                                   % (-self.watchdog.transport_delay * 1e3))
         if dt <= 0.0:
             return
         limit, received = self.speed_limit

@@ -2,7 +2,9 @@
 
 Commands stream at ``~command_rate`` (>= 20 Hz, so the firmware's 1 s
 time-out never fires while driving); no cmd_vel for ``~cmd_timeout`` or a
-latched ``e_stop`` commands zero on every wheel.  Telemetry (GET_VALUES)
+latched ``e_stop`` commands zero on every wheel, and so does one lost wheel
+(its port gone, or no telemetry reply for ``~wheel_timeout``): a four-wheel
+omnidirectional base cannot follow a twist on three wheels.  Telemetry (GET_VALUES)
 gives joint states, wheel odometry through the forward kinematics and
 diagnostics.  A serial error never kills the node: the port reconnects with
 back-off and the wheels on it are reported disconnected meanwhile.
@@ -18,6 +20,7 @@ back-off and the wheels on it are reported disconnected meanwhile.
 | ~low_speed_mode | duty | below the VESC min ERPM: open-loop SET_DUTY (duty) or SET_RPM 0 (brake) |
 | ~telemetry_rate | 20.0 | GET_VALUES polling [Hz], 0 = off |
 | ~request_timeout | 0.05 | reply time-out of a local request [s] (twice that over CAN) |
+| ~wheel_timeout | 0.5 | a wheel without a telemetry reply this long is lost: all wheels zero [s] |
 | ~publish_tf | false | broadcast odom -> base_link from wheel odometry |
 | ~odom_frame, ~base_frame | odom, base_link | frames of the odometry |
 
@@ -67,6 +70,8 @@ class VescDriverNode:
                                         get_float('cmd_timeout', 0.2, minimum=0.01), low_speed)
         self.odometry = WheelOdometry(self.robot)
         self.request_timeout = get_float('request_timeout', 0.05, minimum=0.005)
+        self.wheel_timeout = get_float('wheel_timeout', 0.5, minimum=0.05)
+        self.last_reply = [-float('inf')] * n
         self.odom_frame = rospy.get_param('~odom_frame', 'odom')
         self.base_frame = rospy.get_param('~base_frame', 'base_link')
         self.publish_tf = bool(rospy.get_param('~publish_tf', False))
@@ -83,8 +88,11 @@ class VescDriverNode:
         for transport in self.transports.values():
             transport.start()
         rate = get_float('command_rate', 50.0, minimum=20.0, maximum=500.0)
+        self.telemetry_rate = telemetry_rate = get_float('telemetry_rate', 20.0, minimum=0.0, maximum=200.0)
+        if telemetry_rate > 0 and self.wheel_timeout < 2.0 / telemetry_rate:
+            raise ParamError('~wheel_timeout (%g s) must cover two telemetry periods (%g s)'
+                             % (self.wheel_timeout, 2.0 / telemetry_rate))
         self.command_timer = rospy.Timer(rospy.Duration(1.0 / rate), self.on_command_timer)
-        telemetry_rate = get_float('telemetry_rate', 20.0, minimum=0.0, maximum=200.0)
         if telemetry_rate > 0:
             self.telemetry_thread = threading.Thread(target=self.telemetry_loop, args=(telemetry_rate,),
                                                      daemon=True)
@@ -111,9 +119,28 @@ class VescDriverNode:
             rospy.loginfo('vesc_driver: e-stop released')
         self.commander.set_estop(msg.data)
 
+    def lost_wheels(self, now):
+        """{wheel index: why} for every wheel whose VESC is lost."""
+        lost = {}
+        for i, endpoint in enumerate(self.endpoints):
+            if not endpoint.transport.connected:
+                lost[i] = '%s disconnected' % endpoint.transport.port
+            elif self.telemetry_rate > 0 and now - self.last_reply[i] > self.wheel_timeout:
+                lost[i] = 'no telemetry reply for %.1f s' % self.wheel_timeout
+        return lost
+
     def on_command_timer(self, _event):
+        now = rospy.get_time()
+        lost = self.lost_wheels(now)
+        if tuple(sorted(lost)) != self.commander.lost:
+            if lost:
+                rospy.logerr('vesc_driver: %s lost; ALL wheels held at zero until it is back'
+                             % ', '.join('%s (%s)' % (self.names[i], why) for i, why in sorted(lost.items())))
+            else:
+                rospy.loginfo('vesc_driver: every wheel back; driving resumes')
+            self.commander.set_lost(lost)
         before = self.commander.below_min_count
-        self.commander.tick(rospy.get_time())
+        self.commander.tick(now)
         if self.commander.below_min_count > before:
             motor = self.robot.motor
             action = 'open-loop duty' if self.commander.low_speed_mode == 'duty' else 'braking those wheels'
@@ -144,6 +171,10 @@ class VescDriverNode:
         rate = rospy.Rate(rate_hz)
         while not rospy.is_shutdown():
             values = [self.poll(e) for e in self.endpoints]
+            now = rospy.get_time()
+            for i, v in enumerate(values):
+                if v is not None:
+                    self.last_reply[i] = now
             voltages = [v.v_in for v in values if v is not None and v.v_in]
             if voltages:
                 self.commander.v_in = float(np.mean(voltages))
