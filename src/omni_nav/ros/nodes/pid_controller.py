@@ -232,8 +232,9 @@ class PidControllerNode:
         """
         grace_end = time.monotonic() + 0.5 * self.period
         with self.fresh_pose:
-            while (self.watchdog.stale(now) and self.pose is not None and self.status != STALE and time.monotonic() < grace_end
-                   and rospy.get_time() < now + 0.5 * self.period and not rospy.is_shutdown()):
+            while (self.watchdog.stale(now) and self.pose is not None and self.status != STALE
+                   and time.monotonic() < grace_end and rospy.get_time() < now + 0.5 * self.period
+                   and not rospy.is_shutdown()):
                 self.fresh_pose.wait(0.001)
             return None if self.watchdog.stale(now) else self.pose
 
