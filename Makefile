@@ -20,9 +20,9 @@ DEBS := ros-core-dev catkin python3-rospy python3-rostest python3-roslaunch pyth
 	python3-std-msgs python3-numpy python3-scipy python3-serial python3-yaml python3-pil \
 	python3-matplotlib python3-numba python3-tf2-geometry-msgs python3-skimage python3-pytest \
 	python3-hypothesis flake8 catkin-lint rosbash rviz xvfb xdotool libgl1-mesa-dri x11-utils imagemagick \
-	tf2-tools pybind11-dev python3-dev pluginlib-dev libroscpp-dev libtf2-ros-dev libtf2-geometry-msgs-dev
+	stress-ng tf2-tools pybind11-dev python3-dev pluginlib-dev libroscpp-dev libtf2-ros-dev libtf2-geometry-msgs-dev
 
-.PHONY: all setup debs build test unit lint catkin-lint rostest install-test demo bench bench-full mutation clean
+.PHONY: all setup debs build test unit lint catkin-lint rostest install-test faults test-load demo bench bench-full mutation clean
 
 all: build
 
@@ -73,7 +73,24 @@ install-test: build
 	@env -u PYTHONPATH -u CMAKE_PREFIX_PATH -u ROS_PACKAGE_PATH bash -c 'source $(WS)/install/setup.bash && \
 	  OMNI_NAV_INSTALL_PREFIX=$(WS)/install $(PYTHON) -m pytest -q -rs -p no:cacheprovider -W ignore::DeprecationWarning test/install'
 
+# The fault matrix (test/faults): every fault, its target, median and worst over the repeats, one table.
+# make faults: 3 repeats beside a CPU load of one busy process per core; make test runs it once.
+FAULT_REPEATS ?= 3
+FAULT_LOAD ?= $(shell nproc)
+faults: build
+	@echo "== fault matrix ($(FAULT_REPEATS) repeats, CPU load $(FAULT_LOAD))"
+	@mkdir -p $(RESULTS)
+	@$(ENV) $(PYTHON) test/faults/fault_matrix.py --repeats $(FAULT_REPEATS) --load $(FAULT_LOAD) \
+	  --out $(RESULTS)/faults.md
+
+# Every rostest beside a CPU load of one stress-ng worker per core.
+test-load: build
+	@echo "== rostest under a CPU load of $$(nproc) stress-ng workers"
+	@stress-ng --cpu $$(nproc) --quiet & load=$$!; \
+	$(ENV) test/ros/run_rostests.sh $(BUILD) $(ROSTESTS); status=$$?; kill $$load; wait $$load 2>/dev/null; exit $$status
+
 test: lint catkin-lint unit rostest install-test
+	@$(MAKE) --no-print-directory faults FAULT_REPEATS=1 FAULT_LOAD=0
 
 demo: build
 	@mkdir -p $(RESULTS)

@@ -19,6 +19,7 @@
   <arg name="waypoint_clicks" default="true" doc="RViz Publish Point appends waypoints"/>
   <arg name="hardware" default="none" doc="none | emulated: the real vesc_driver against emulated VESCs on ptys"/>
   <arg name="vesc_dir" default="/tmp/omni_nav_vesc" doc="emulated: folder of the pty links"/>
+  <arg name="vesc_layout" default="can" doc="emulated: can (vesc0, CAN ids 1-3 behind it) | ports (vesc0 ... vesc3)"/>
   <arg name="navigation" default="true" doc="start the navigation layer (planner, horizon, costmap, VFH)"/>
   <arg name="vfh" default="improved" doc="improved | thesis | off"/>
   <arg name="planner" default="embedded" doc="embedded | move_base | plugin (navigation.launch; the last two need ros-noetic-navigation)"/>
@@ -40,12 +41,14 @@
     <param name="latency" value="$(arg latency)"/>
     <param name="hardware" value="$(arg hardware)"/>
     <param name="vesc_dir" value="$(arg vesc_dir)"/>
+    <param name="vesc_layout" value="$(arg vesc_layout)"/>
   </node>
 
   <node if="$(eval hardware == 'emulated')" pkg="omni_nav" type="vesc_driver" name="vesc_driver" output="screen">
     <param name="robot" value="$(arg robot)"/>
-    <rosparam param="ports" subst_value="true">[$(arg vesc_dir)/vesc0, $(arg vesc_dir)/vesc0, $(arg vesc_dir)/vesc0, $(arg vesc_dir)/vesc0]</rosparam>
-    <rosparam param="can_ids">[-1, 1, 2, 3]</rosparam>
+    <rosparam if="$(eval vesc_layout == 'can')" param="ports" subst_value="true">[$(arg vesc_dir)/vesc0, $(arg vesc_dir)/vesc0, $(arg vesc_dir)/vesc0, $(arg vesc_dir)/vesc0]</rosparam>
+    <rosparam if="$(eval vesc_layout == 'can')" param="can_ids">[-1, 1, 2, 3]</rosparam>
+    <rosparam if="$(eval vesc_layout == 'ports')" param="ports" subst_value="true">[$(arg vesc_dir)/vesc0, $(arg vesc_dir)/vesc1, $(arg vesc_dir)/vesc2, $(arg vesc_dir)/vesc3]</rosparam>
   </node>
 
   <node pkg="omni_nav" type="map_server" name="map_server" args="$(arg world_file)" output="screen"

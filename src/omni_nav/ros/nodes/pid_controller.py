@@ -8,6 +8,7 @@ drives again with the next fresh pose.
 
 | parameter | default | meaning |
 |---|---|---|
+| ~use_odom | false | also take poses from ``odom`` (nav_msgs/Odometry in the map frame, e.g. a localisation) |
 | ~robot | omni | robot YAML: initial gains when kp_x, ... are not set (or were another robot's) |
 | ~gains_robot | (this robot) | the robot the kp_x, ... on the server belong to |
 | ~rate | 100.0 | control timer [Hz] |
@@ -20,8 +21,8 @@ drives again with the next fresh pose.
 
 Topics: subscribes ``setpoint`` (PoseStamped), ``speed_limit`` (std_msgs/Float64
 [m/s], the VFH's clearance limit; 0 = none), ``waypoints`` (nav_msgs/Path),
-``/clicked_point`` (PointStamped), ``pose`` (PoseStamped) and ``odom``
-(Odometry), whichever publishes; publishes ``footprint`` (PolygonStamped in
+``/clicked_point`` (PointStamped), ``pose`` (PoseStamped) and, with ``~use_odom``,
+``odom`` (Odometry); publishes ``footprint`` (PolygonStamped in
 base_link, 5 Hz) and ``~trajectory`` (Path, the pose history);
 publishes ``cmd_vel`` (Twist, base_link), ``~status`` (std_msgs/String,
 latched: idle, moving, reached, stale_pose) and ``~target`` (PoseStamped,
@@ -87,7 +88,8 @@ class PidControllerNode:
         self.target = None
         self.reconfigure = Server(PositionControllerConfig, self.on_reconfigure)
         rospy.Subscriber('pose', PoseStamped, self.on_pose, queue_size=1)
-        rospy.Subscriber('odom', Odometry, self.on_pose, queue_size=1)
+        if rospy.get_param('~use_odom', False):     # wheel odometry ('odom' frame) is no pose here
+            rospy.Subscriber('odom', Odometry, self.on_pose, queue_size=1)
         rospy.Subscriber('setpoint', PoseStamped, self.on_setpoint, queue_size=1)
         rospy.Subscriber('speed_limit', Float64, self.on_speed_limit, queue_size=1)
         rospy.Subscriber('waypoints', Path, self.on_waypoints, queue_size=1)

@@ -42,7 +42,9 @@ emulated controllers and the robot moves from their wheel speeds through
 the forward kinematics (hardware in the loop); cmd_vel is not read here.
 
 Topics: subscribes ``cmd_vel`` (Twist), ``initialpose``
-(PoseWithCovarianceStamped, teleports the robot); publishes ``pose``
+(PoseWithCovarianceStamped, teleports the robot), with emulated hardware
+``~unplug_vesc`` and ``~plug_vesc`` (std_msgs/Int32: pty index, pulls or
+plugs back its USB cable); publishes ``pose``
 (PoseStamped), ``scan`` (LaserScan), ``~ground_truth`` (Odometry, noise-free),
 ``~collision`` (std_msgs/Bool, latched), ``~world_map`` (OccupancyGrid of
 everything the lidar can see, latched), tf, and ``/clock`` in sim time.
@@ -58,7 +60,7 @@ from nav_msgs.msg import OccupancyGrid, Odometry
 from rosgraph_msgs.msg import Clock
 from rospy import AnyMsg
 from sensor_msgs.msg import LaserScan
-from std_msgs.msg import Bool
+from std_msgs.msg import Bool, Int32
 
 from omni_nav.core.kinematics import Kinematics
 from omni_nav.core.robot import load_robot
@@ -162,6 +164,8 @@ class SimulatorNode:
             rospy.Subscriber('cmd_vel', Twist, self.on_cmd_vel, queue_size=10)
         else:
             rospy.on_shutdown(self.bus.close)
+            rospy.Subscriber('~unplug_vesc', Int32, lambda m: self.set_plugged(m.data, False), queue_size=5)
+            rospy.Subscriber('~plug_vesc', Int32, lambda m: self.set_plugged(m.data, True), queue_size=5)
         rospy.Subscriber('initialpose', PoseWithCovarianceStamped, self.on_initial_pose, queue_size=1)
         rospy.loginfo('simulator: %s robot (%s model) in %s at %s, %s', robot.name, robot.model_name,
                       world.name if world else 'free space', start,
@@ -207,6 +211,16 @@ class SimulatorNode:
                     rospy.logwarn_throttle(5.0, 'simulator: lockstep: no %s within %.2f s (wall); '
                                            'clock released (%d times)' % (gate.name, self.lockstep_timeout,
                                                                           gate.timeouts))
+
+    def set_plugged(self, index, plugged):
+        """Pull or plug back the USB cable of emulated pty ``index`` (the fault matrix's unplug)."""
+        if not 0 <= index < len(self.bus.ptys):
+            rospy.logwarn('simulator: no emulated VESC pty %d (there are %d)', index, len(self.bus.ptys))
+            return
+        pty = self.bus.ptys[index]
+        if plugged != pty.running:
+            (pty.plug if plugged else pty.unplug)()
+            rospy.logwarn('simulator: %s %s', pty.path, 'plugged back' if plugged else 'UNPLUGGED')
 
     def on_initial_pose(self, msg):
         pose = conv.pose2d_from_pose(msg.pose.pose)

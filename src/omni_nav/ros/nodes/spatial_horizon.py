@@ -14,6 +14,7 @@ preempted by a new goal; a cancel holds the robot where it is.
 
 | parameter | default | meaning |
 |---|---|---|
+| ~use_odom | false | also take poses from ``odom`` (nav_msgs/Odometry in the map frame, e.g. a localisation) |
 | ~robot, ~preset, ~footprint_padding | omni, improved, preset's | the stack (core.navigation.nav_params) |
 | ~rate | 10.0 | subgoal rate [Hz] |
 | ~make_plan_service | move_base/make_plan | GetPlan service to call |
@@ -24,7 +25,7 @@ preempted by a new goal; a cancel holds the robot where it is.
 | ~frame_id | map | fixed frame |
 | lookahead_m ... max_replan_failures | core HorizonParams, cfg/SpatialHorizon.cfg | dynamic_reconfigure, see README |
 
-Topics: subscribes ``pose`` / ``odom``, ``local_costmap`` (and its ``_updates``), ``/move_base_simple/goal``,
+Topics: subscribes ``pose`` (``odom`` with ~use_odom), ``local_costmap`` (and its ``_updates``), ``/move_base_simple/goal``,
 ``pid_controller/status``, ``vfh/status``, ``global_planner/status``;
 publishes ``subgoal`` (PoseStamped), ``~global_plan`` (Path), ``~status``
 (String).  Action server ``move_base``.
@@ -93,7 +94,8 @@ class SpatialHorizonNode:
         self.status_pub = rospy.Publisher('~status', String, queue_size=1, latch=True)
         self.action_goal_pub = rospy.Publisher('move_base/goal', MoveBaseActionGoal, queue_size=1)
         rospy.Subscriber('pose', PoseStamped, self.on_pose, queue_size=1)
-        rospy.Subscriber('odom', Odometry, self.on_pose, queue_size=1)
+        if rospy.get_param('~use_odom', False):     # wheel odometry ('odom' frame) is no pose here
+            rospy.Subscriber('odom', Odometry, self.on_pose, queue_size=1)
         rospy.Subscriber('pid_controller/status', String, self.on_controller_status, queue_size=5)
         rospy.Subscriber('vfh/status', String, self.on_vfh_status, queue_size=5)
         self.planner_status_sub = rospy.Subscriber('global_planner/status', String, self.on_planner_status,

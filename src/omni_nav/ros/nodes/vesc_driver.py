@@ -26,7 +26,8 @@ back-off and the wheels on it are reported disconnected meanwhile.
 
 Topics: subscribes ``cmd_vel`` (Twist), ``e_stop`` (std_msgs/Bool: true
 latches zero until false); publishes ``joint_states`` (JointState, wheel
-velocity from ERPM and position from the tachometer), ``odom`` (Odometry)
+velocity from ERPM and position from the tachometer), ``~wheel_commands``
+(JointState: the wheel speeds commanded at each command tick [rad/s]), ``odom`` (Odometry)
 and ``/diagnostics`` (DiagnosticArray: voltage, temperatures, current,
 fault, connection).
 """
@@ -80,6 +81,7 @@ class VescDriverNode:
         self.telemetry = [None] * n
         self.last_poll = None
         self.joint_pub = rospy.Publisher('joint_states', JointState, queue_size=5)
+        self.command_pub = rospy.Publisher('~wheel_commands', JointState, queue_size=5)
         self.odom_pub = rospy.Publisher('odom', conv.Odometry, queue_size=5)
         self.diag_pub = rospy.Publisher('/diagnostics', DiagnosticArray, queue_size=5)
         self.tf = tf2_ros.TransformBroadcaster() if self.publish_tf else None
@@ -140,7 +142,11 @@ class VescDriverNode:
                 rospy.loginfo('vesc_driver: every wheel back; driving resumes')
             self.commander.set_lost(lost)
         before = self.commander.below_min_count
-        self.commander.tick(now)
+        erpm = self.commander.tick(now)
+        commands = JointState(name=self.names, velocity=(erpm * self.commander.sign
+                                                         / self.robot.motor.erpm_per_rad_s).tolist())
+        commands.header.stamp = rospy.Time.from_sec(now)
+        self.command_pub.publish(commands)
         if self.commander.below_min_count > before:
             motor = self.robot.motor
             action = 'open-loop duty' if self.commander.low_speed_mode == 'duty' else 'braking those wheels'

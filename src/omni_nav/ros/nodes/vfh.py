@@ -10,6 +10,7 @@ subgoal passes straight through.
 
 | parameter | default | meaning |
 |---|---|---|
+| ~use_odom | false | also take poses from ``odom`` (nav_msgs/Odometry in the map frame, e.g. a localisation) |
 | ~robot, ~preset, ~footprint_padding | omni, improved, preset's | the stack (core.navigation.nav_params) |
 | ~enabled | preset (off: false) | false: subgoal -> setpoint unchanged |
 | ~cost_threshold | thesis 50, improved 99 | lines at or above are blocked (0..100) |
@@ -23,7 +24,7 @@ subgoal passes straight through.
 | ~costmap_topic | local_costmap | a real move_base: move_base/local_costmap/costmap (updates too) |
 | ~frame_id | map | fixed frame of costmap, subgoal and pose |
 
-Topics: subscribes ``subgoal``, ``pose``/``odom``, the costmap and its
+Topics: subscribes ``subgoal``, ``pose`` (``odom`` with ~use_odom), the costmap and its
 ``_updates`` (map_msgs/OccupancyGridUpdate); publishes ``setpoint``
 (PoseStamped), ``~speed_limit`` (std_msgs/Float64 [m/s], with every
 set-point; 0 = no limit, as nav2's SpeedLimit), ``~status`` (String: clear,
@@ -90,7 +91,8 @@ class VfhNode:
         self.rays_pub = rospy.Publisher('~rays', MarkerArray, queue_size=1)
         self.costmap = CostmapListener(rospy.get_param('~costmap_topic', 'local_costmap'), self.frame_id, 'vfh')
         rospy.Subscriber('pose', PoseStamped, self.on_pose, queue_size=1)
-        rospy.Subscriber('odom', Odometry, self.on_pose, queue_size=1)
+        if rospy.get_param('~use_odom', False):     # wheel odometry ('odom' frame) is no pose here
+            rospy.Subscriber('odom', Odometry, self.on_pose, queue_size=1)
         rospy.Subscriber('subgoal', PoseStamped, self.on_subgoal, queue_size=1)
         self.publish_status('idle')
         rospy.Timer(rospy.Duration(0.1), self.on_watchdog)
