@@ -25,8 +25,8 @@ preempted by a new goal; a cancel holds the robot where it is.
 | ~frame_id | map | fixed frame |
 | lookahead_m ... max_replan_failures | core HorizonParams, cfg/SpatialHorizon.cfg | dynamic_reconfigure, see README |
 
-Topics: subscribes ``pose`` (``odom`` with ~use_odom), ``local_costmap`` (and its ``_updates``), ``/move_base_simple/goal``,
-``pid_controller/status``, ``vfh/status``, ``global_planner/status``;
+Topics: subscribes ``pose`` (``odom`` with ~use_odom), ``local_costmap`` (and its ``_updates``),
+``/move_base_simple/goal``, ``pid_controller/status``, ``vfh/status``, ``global_planner/status``;
 publishes ``subgoal`` (PoseStamped), ``~global_plan`` (Path), ``~status``
 (String).  Action server ``move_base``.
 """
