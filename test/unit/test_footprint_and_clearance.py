@@ -194,3 +194,16 @@ def test_integrators_empty_under_a_speed_limit():
     ctl.set_speed_limit(math.inf)
     ctl.update((0.0, 0.0, 0.0), 0.01)
     assert ctl.pids[0].i_term > 0.0                 # integrates again in the open
+
+
+def test_escape_never_creeps_along_or_into_the_obstacle():
+    # 3 cm from the wall (inside the 5 cm padding), subgoals 13 cm away, into the wall and along
+    # it: lines that short lie wholly within the escape's skipped cells, yet none may bring the
+    # footprint closer to the wall; the set-point gains clearance.
+    grid = grid_with([(slice(0, 80), slice(50, 52))])                   # wall at x 2.5 .. 2.6
+    pose = (2.22, 2.0, 0.0)
+    vfh = VfhFilter(VfhParams(footprint=RECT, cost_threshold=99.0, escape=True))
+    for sub in ((2.30, 2.10, 0.0), (2.22, 2.13, 0.0), (2.22, 1.87, 0.0)):
+        r = vfh.filter(grid, pose, sub)
+        assert r.status != STUCK
+        assert r.setpoint.x < pose[0] - 0.01, (sub, r.setpoint)           # farther from the wall

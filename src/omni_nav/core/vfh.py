@@ -27,8 +27,12 @@ Beyond the thesis, each switchable:
   obstacle (it cut a corner, or a cell boundary fell just inside the
   footprint), the first cells of each line (the padding plus two cells) are
   not costed, so a line that leaves the obstacle the short way is admissible
-  and the robot backs out instead of being stuck.  Configuration-space
-  obstacles are at least a footprint wide, so no line can jump across one;
+  and the robot backs out instead of being stuck.  Only lines that gain
+  footprint clearance qualify (:func:`escape_gains`; lines that keep it
+  where none gains, in a passage narrower than the padded footprint): a
+  short line along the edge or into it would otherwise be skipped whole and
+  let the robot creep into the obstacle.  Configuration-space obstacles are
+  at least a footprint wide, so no line can jump across one;
 - ``slowdown_time_s`` > 0: a speed limit regulated by clearance.  The
   controller follows a new direction with a lag (plant time constant plus
   the 10 Hz filter period), so the footprint strays from the checked line by
@@ -40,7 +44,9 @@ import math
 from dataclasses import dataclass, replace
 
 import numpy as np
+from scipy.ndimage import distance_transform_edt
 
+from omni_nav.core.costmap import OCCUPANCY_LETHAL
 from omni_nav.core.footprint import ConfigurationSpace, cspace_clearance
 from omni_nav.core.geometry import Pose2D, wrap_angle
 from omni_nav.core.grid_map import cell_index
@@ -120,22 +126,44 @@ def scan_order(n):
     return np.array(order[:n])
 
 
-def line_costs(values, origin, resolution, start_xy, ends_x, ends_y, unknown_cost, how='max', skip=0):
-    """Cost of each Bresenham line from ``start_xy`` to the end points, vectorised.
-
-    ``skip``: the first cells of every line (from the start cell on) are not costed.
-    """
+def ray_cells(values, origin, resolution, start_xy, ends_x, ends_y, outside):
+    """(values along each Bresenham line from ``start_xy`` to the end points, valid mask); cells
+    off the grid read ``outside``, padding after a line's end is marked invalid."""
     h, w = values.shape
     c0, r0 = int(cell_index(start_xy[0], origin[0], resolution)), int(cell_index(start_xy[1], origin[1], resolution))
     c1, r1 = cell_index(ends_x, origin[0], resolution), cell_index(ends_y, origin[1], resolution)
     cols, rows, valid = bresenham_rays(c0, r0, c1, r1)
     inside = (cols >= 0) & (cols < w) & (rows >= 0) & (rows < h)
-    cells = np.full(cols.shape, unknown_cost, dtype=np.float64)
     looked = values[np.where(inside, rows, 0), np.where(inside, cols, 0)].astype(np.float64)
-    cells = np.where(inside, np.where(looked < 0, unknown_cost, looked), cells)
-    cells = np.where(valid, cells, 0.0)
+    return np.where(inside, looked, outside), valid
+
+
+def line_costs(values, origin, resolution, start_xy, ends_x, ends_y, unknown_cost, how='max', skip=0):
+    """Cost of each Bresenham line from ``start_xy`` to the end points, vectorised.
+
+    ``skip``: the first cells of every line (from the start cell on) are not costed.
+    """
+    cells, valid = ray_cells(values, origin, resolution, start_xy, ends_x, ends_y, -1.0)
+    cells = np.where(valid, np.where(cells < 0, unknown_cost, cells), 0.0)
     cells[:, :skip] = 0.0
     return cells.max(axis=1) if how == 'max' else cells.sum(axis=1)
+
+
+def escape_gains(core, costmap, xy, angles, skip):
+    """Clearance gained [cells] along each escape line: its first ``skip`` + 1 cells.
+
+    ``core``: the configuration space of the footprint *without* padding, whose free cells'
+    distance to its nearest lethal one is the footprint's clearance.  A line's gain is the
+    least clearance along it minus the clearance at ``xy``: negative when it leads closer to an
+    obstacle at any cell, which the escape must never admit (it would let the robot creep
+    along the obstacle into it).
+    """
+    clearance = distance_transform_edt(core < OCCUPANCY_LETHAL)
+    length = (skip + 1) * costmap.resolution
+    cells, valid = ray_cells(clearance, costmap.origin, costmap.resolution, xy, xy[0] + length * np.cos(angles),
+                             xy[1] + length * np.sin(angles), np.inf)
+    lowest = np.where(valid, cells, np.inf)[:, 1:].min(axis=1)
+    return lowest - cells[0, 0]
 
 
 def line_costs_loop(values, origin, resolution, start_xy, ends_x, ends_y, unknown_cost, how='max'):
@@ -245,12 +273,20 @@ class VfhFilter:
         skip = escape_cells(p, values, costmap, pose)
         clearance, speed_limit = self._speed_limit(values, costmap, pose)
         order = scan_order(n)
+        if skip:
+            # Escaping: lines that gain clearance; where none does (a passage narrower than the
+            # padded footprint), lines that keep it.  None may lose it.
+            gains = escape_gains(self.cspace.values(costmap, pose.theta, 0.0), costmap, (pose.x, pose.y),
+                                 angles, skip)
         first = True
         while True:
             costs = line_costs(values, costmap.origin, costmap.resolution, (pose.x, pose.y),
                                pose.x + radius * np.cos(angles), pose.y + radius * np.sin(angles),
                                p.unknown_cost, p.line_cost, skip)
             admissible, memory = self._admissible(costs, angles, skip > 0)
+            if skip:
+                gaining = admissible & (gains > 0.0)
+                admissible = gaining if gaining.any() else admissible & (gains >= 0.0)
             last = radius <= p.min_radius_m + 1e-9
             if admissible.any() or last:
                 break

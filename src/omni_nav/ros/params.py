@@ -1,5 +1,8 @@
 """Reading and checking node parameters with messages a user can act on."""
 import math
+import os
+import signal
+import time
 
 import rospy
 
@@ -67,6 +70,27 @@ def shutting_down():
     """True from the moment a shutdown is asked for: rospy closes the publishers before
     is_shutdown() turns true, so a publish can fail in between."""
     return rospy.is_shutdown() or rospy.core.is_shutdown_requested()
+
+
+def end_launch(wait_s=30.0):
+    """A node whose job is done ends the roslaunch that started it as Ctrl-C would.
+
+    Every node stops, rosbag closes its bag, and the normal end of a run is not announced by
+    roslaunch's red "REQUIRED process has died" banner (kept for a failure).  Started by
+    anything else (rostest, rosrun), only this node shuts down.
+    """
+    parent = os.getppid()
+    try:
+        with open('/proc/%d/cmdline' % parent, 'rb') as f:
+            argv = [a.decode(errors='replace') for a in f.read().split(b'\0')[:2]]
+    except OSError:
+        argv = []
+    if any(os.path.basename(a) == 'roslaunch' for a in argv):
+        os.kill(parent, signal.SIGINT)
+        end = time.monotonic() + wait_s
+        while not rospy.is_shutdown() and time.monotonic() < end:      # roslaunch stops this node
+            time.sleep(0.05)
+    rospy.signal_shutdown('done')
 
 
 def run_node(name, factory):

@@ -33,7 +33,7 @@ from std_msgs.msg import Bool
 
 from omni_nav.core.geometry import world_to_body
 from omni_nav.ros import conversions as conv
-from omni_nav.ros.params import get_float
+from omni_nav.ros.params import end_launch, get_float
 from omni_nav.ros.waiting import Ticker, wait_until
 
 
@@ -121,6 +121,7 @@ def main():
     rospy.init_node('identification_run')
     try:
         IdentificationRun().run()
+        end_launch()
     except RuntimeError as err:
         rospy.logfatal('identification_run: %s', err)
         raise SystemExit(1)
