@@ -220,9 +220,33 @@ class Matrix:
                 row.add([1 if ok else 0])
                 if not ok:
                     row.notes.append('exit %d: %s' % (out.returncode, text.strip().splitlines()[-1][:60]))
+            self.refused_reconfiguration(env)
         finally:
             os.killpg(core.pid, signal.SIGINT)
             core.wait(20)
+
+    def refused_reconfiguration(self, env):
+        """dynamic_reconfigure with an inconsistent set (differential mode, switch distance under the
+        tolerance): the caller gets the previous values back and the node names the reason."""
+        row = self.row('reconfigure', lambda: ok_row(
+            'dynamic_reconfigure: differential mode, switch_distance_m 0.01', 'refused: the caller gets '
+            'the old values back, the log names why'))
+        node = subprocess.Popen(['rosrun', 'omni_nav', 'pid_controller', '__name:=pid_reconf'], env=env,
+                                stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                                start_new_session=True)
+        script = ('import rospy, dynamic_reconfigure.client as c; rospy.init_node("reconf_probe"); '
+                  'cl = c.Client("/pid_reconf", timeout=30); '
+                  'got = cl.update_configuration({"navigation_mode": "differential", "switch_distance_m": 0.01}); '
+                  'print("MODE", got["navigation_mode"])')
+        try:
+            out = subprocess.run([sys.executable, '-c', script], capture_output=True, text=True, timeout=90, env=env)
+        finally:
+            os.killpg(node.pid, signal.SIGINT)
+            log = node.communicate(timeout=30)[0]
+        ok = 'MODE omni' in out.stdout and 'refused reconfiguration' in log and 'switch_distance_m' in log
+        row.add([1 if ok else 0])
+        if not ok:
+            row.notes.append((out.stdout + out.stderr).strip()[-80:])
 
 
 def table(rows):

@@ -169,3 +169,22 @@ def test_a_reached_goal_sent_again_stays_reached_and_a_new_one_restarts_fresh():
     c.stop()
     c.set_goal((1.0, 0.1, 0.0))                          # from idle: they start from zero
     assert c.pids[0].i_term == 0.0
+
+
+@pytest.mark.parametrize('kp', [8.0, 20.0])
+def test_fast_gains_come_to_rest_inside_the_tolerance(kp):
+    """Kp >= 8 reaches the 0.05 m band at speed; zeroing the command there (the thesis rule,
+    stop_time_s = 0) lets the plant coast 0.1 m past the goal and stay there, 'reached'."""
+    from omni_nav.core.robot import load_robot
+    from omni_nav.core.thesis_experiments import EXPERIMENTS
+    from omni_nav.sim.runner import Scenario, run_scenario
+    robot, exp = load_robot('omni'), EXPERIMENTS['omni_step']
+    goal = np.array(exp.goal[:2])
+    errors = {}
+    for stop_time in (0.0, ControllerParams().stop_time_s):
+        params = ControllerParams(kp=(kp,) * 3, stop_time_s=stop_time)
+        run = run_scenario(Scenario(robot, exp.start, [exp.goal], params=params, timeout_s=30.0))
+        assert run.reached
+        errors[stop_time] = float(np.hypot(*(run.pose[-1, :2] - goal)))
+    assert errors[0.0] > 0.06                                    # the thesis rule coasts out of the band
+    assert errors[ControllerParams().stop_time_s] <= ControllerParams().xy_tolerance_m

@@ -8,7 +8,14 @@ Recipe of one update (100 Hz in the node):
    fed back to the PIDs for back-calculation anti-windup;
 5. rotation into base_link (eq. 4.9-4.11);
 6. waypoint advance inside 0.05 m / 0.05 rad; zero command and PID reset at
-   the last one.
+   the last one.  Beyond the thesis, the last one counts as reached only
+   when the robot would also *coast* to rest inside the tolerance: the
+   plant follows a zero command with its time constant, so from speed v it
+   rolls on about v x ``stop_time_s`` (v: the command through a first-order
+   lag of that time constant).  Fast gains otherwise zero the command at
+   0.05 m with the robot still at speed, and it stops 0.1 m past the goal.
+   Entering the tolerance empties the integrators (the thesis's reset) and
+   the PIDs brake the robot onto the goal.
 The double navigation of section 5.2.3 ("differential" mode) faces the
 set-point and drives forward only until it is within a switch distance.
 """
@@ -46,6 +53,7 @@ class ControllerParams:
     yaw_tolerance_rad: float = 0.05        # waypoint reached [rad]
     navigation_mode: str = 'omni'          # 'omni' or 'differential'
     switch_distance_m: float = 0.3         # differential -> omni distance [m]
+    stop_time_s: float = 0.2               # coasting time constant of the plant (Table 4.3 tau); 0 = thesis
     pose_timeout_s: float = 0.05           # the host commands zero once the newest pose is older [s]
 
     def validate(self):
@@ -61,7 +69,7 @@ class ControllerParams:
             value = getattr(self, name)
             if not (math.isfinite(value) and value > 0):
                 raise ValueError('%s must be a positive number, got %r' % (name, value))
-        for name in ('error_saturation_m', 'switch_distance_m', 'integral_zone_m'):
+        for name in ('error_saturation_m', 'switch_distance_m', 'integral_zone_m', 'stop_time_s'):
             value = getattr(self, name)
             if not (math.isfinite(value) and value >= 0):
                 raise ValueError('%s must be >= 0, got %r' % (name, value))
@@ -91,7 +99,7 @@ class ControllerParams:
 AXES = ('x', 'y', 'theta')
 SCALAR_KEYS = ('n_filter', 'integral_zone_m', 'max_linear_m_s', 'max_angular_rad_s', 'error_saturation_m',
                'saturation_mode', 'xy_tolerance_m', 'yaw_tolerance_rad', 'navigation_mode',
-               'switch_distance_m')
+               'switch_distance_m', 'stop_time_s')
 
 
 def params_from_config(config, base=None):
@@ -157,6 +165,8 @@ class PositionController:
         self.index = 0
         self.status = IDLE
         self.speed_limit = math.inf
+        self.coast = np.zeros(3)       # world velocity estimate: the command through the plant's lag
+        self.settling = False          # inside the last waypoint's tolerance, not yet at rest
 
     def set_speed_limit(self, limit):
         """Cap the linear speed below ``max_linear_m_s`` (the VFH clearance limit); inf: none."""
@@ -187,8 +197,10 @@ class PositionController:
                 return                       # the same goal again: still reached
             if self.status != MOVING:
                 self._reset_pids()
+                self.coast[:] = 0.0
             self.waypoints = poses
             self.index = 0
+            self.settling = False
             self.status = MOVING if poses else IDLE
 
     def set_goal(self, pose):
@@ -233,9 +245,14 @@ class PositionController:
             if self.index + 1 < len(self.waypoints):
                 self.index += 1
                 return self._update(pose, dt)
-            self.status = REACHED
-            self._reset_pids()
-            return self._output(np.zeros(3), pose, (ex, ey, etheta))
+            if self._comes_to_rest_inside(ex, ey, etheta):
+                self.status = REACHED
+                self._reset_pids()
+                self.coast[:] = 0.0
+                return self._output(np.zeros(3), pose, (ex, ey, etheta))
+            if not self.settling:          # inside, still at speed: brake on P, the integrals emptied
+                self.settling = True
+                self._reset_pids()
         differential = (p.navigation_mode == 'differential'
                         and math.hypot(ex, ey) > p.switch_distance_m)
         heading_error = angle_diff(math.atan2(ey, ex), pose.theta) if differential else etheta
@@ -255,7 +272,17 @@ class PositionController:
         cmd_body = world_to_body((vx, vy, wz), pose.theta)
         if differential:
             cmd_body = np.array([max(0.0, cmd_body[0]), 0.0, cmd_body[2]])
-        return self._output(cmd_body, pose, (ex, ey, etheta))
+        out = self._output(cmd_body, pose, (ex, ey, etheta))
+        if p.stop_time_s > 0:
+            self.coast += (out.cmd_world - self.coast) * min(1.0, dt / p.stop_time_s)
+        return out
+
+    def _comes_to_rest_inside(self, ex, ey, etheta):
+        """Whether the robot, commanded zero now, coasts to rest inside the tolerances."""
+        p = self.params
+        rest = self.coast * p.stop_time_s
+        return (math.hypot(ex - rest[0], ey - rest[1]) <= p.xy_tolerance_m
+                and abs(etheta - rest[2]) <= p.yaw_tolerance_rad)
 
     def _output(self, cmd_body, pose, error):
         cmd_world = body_to_world(cmd_body, pose.theta)

@@ -27,6 +27,7 @@ checked against the world; collisions are published and logged.  With
 | ~lockstep_timeout | 2.0 | the longest the clock waits for one answer [s, wall time]; loaded replans take > 0.5 s |
 | ~control_rate, ~nav_rate | 100.0, 10.0 | lockstep: pid_controller's and spatial_horizon's rates [Hz] |
 | ~frame_id, ~base_frame, ~laser_frame | map, base_link, laser | frames |
+| ~publish_tf | true | broadcast map -> base_link -> laser (false: the robot's own mocap_tf and static tf do) |
 | ~hardware | none | none: cmd_vel drives the black-box plant; emulated: four emulated VESCs on ptys |
 | ~vesc_dir | /tmp/omni_nav_vesc | emulated: where the pty links vesc0 ... vesc3 appear |
 | ~vesc_layout | can | emulated: can (vesc0 + CAN ids 1-3 behind it) or ports (one pty per wheel) |
@@ -138,11 +139,12 @@ class SimulatorNode:
         self.collision_pub.publish(Bool(data=False))
         self.collision_published = False
         self.clock_pub = rospy.Publisher('/clock', Clock, queue_size=10, tcp_nodelay=True) if self.sim_time else None
-        self.tf = tf2_ros.TransformBroadcaster()
-        self.static_tf = tf2_ros.StaticTransformBroadcaster()
-        lx, ly, lz, lyaw = robot.laser_pose
-        self.static_tf.sendTransform(conv.transform_msg((lx, ly, lyaw), self.base_frame, self.laser_frame,
-                                                        rospy.Time(0), z=lz))
+        self.tf = tf2_ros.TransformBroadcaster() if rospy.get_param('~publish_tf', True) else None
+        if self.tf is not None:
+            self.static_tf = tf2_ros.StaticTransformBroadcaster()
+            lx, ly, lz, lyaw = robot.laser_pose
+            self.static_tf.sendTransform(conv.transform_msg((lx, ly, lyaw), self.base_frame, self.laser_frame,
+                                                            rospy.Time(0), z=lz))
         if world is not None:
             rospy.Publisher('~world_map', OccupancyGrid, queue_size=1, latch=True).publish(
                 conv.occupancy_grid_msg(world.truth, self.frame_id, rospy.Time(0)))
@@ -308,13 +310,14 @@ class SimulatorNode:
     def publish(self, kind, item, stamp):
         if kind == 'pose':
             self.pose_pub.publish(conv.pose_stamped(item, self.frame_id, stamp))
-            self.tf.sendTransform(conv.transform_msg(item, self.frame_id, self.base_frame, stamp))
+            if self.tf is not None:
+                self.tf.sendTransform(conv.transform_msg(item, self.frame_id, self.base_frame, stamp))
         else:
             # tf at the scan's own stamp (the pose the lidar scanned from, as the headless runner's
             # costmap takes it), so local_costmap never waits for the next mocap sample.
             # In a mocap outage there is no tf either: it comes from the mocap on the robot.
             ranges, pose = item
-            if round(stamp.to_sec() / self.step_s) % self.substeps and \
+            if self.tf is not None and round(stamp.to_sec() / self.step_s) % self.substeps and \
                     not self.sim.faults.in_outage(stamp.to_sec()):     # no mocap sample at this stamp
                 self.tf.sendTransform(conv.transform_msg(pose, self.frame_id, self.base_frame, stamp))
             self.scan_pub.publish(conv.laser_scan_msg(ranges, self.lidar_spec, self.laser_frame, stamp))

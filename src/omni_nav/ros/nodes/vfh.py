@@ -134,7 +134,9 @@ class VfhNode:
         grid_age = now - grid_stamp if grid_stamp is not None else math.inf
         step = self.obstacles.step(pose, subgoal, grid, grid_age)
         if step.status == HOLD:
-            rospy.logwarn_throttle(2.0, 'vfh: no costmap for %.1f s; holding position' % grid_age)
+            rospy.logwarn_throttle(2.0, 'vfh: %s; holding position' % (
+                'no costmap on %s yet' % rospy.resolve_name('local_costmap') if grid_stamp is None
+                else 'no costmap for %.1f s' % grid_age))
         elif step.status == STUCK:
             rospy.logerr_throttle(2.0, 'vfh: no free direction down to %.2f m; holding position'
                                   % self.obstacles.filter.params.min_radius_m)
