@@ -53,9 +53,12 @@ lint: debs
 	@$(PYTHON) -m flake8 src scripts test bench cfg/*.cfg
 	@echo "flake8: no problems"
 
+# Without a network rosdep has no database (it needs `rosdep update`): catkin_lint's two lines about
+# it become one note; every other message stays.
 catkin-lint: debs
-	@echo "== catkin_lint"
-	@catkin_lint -W1 --strict $(CURDIR) --ignore missing_directory
+	@echo "== catkin_lint (offline: dependency keys are not resolved through rosdep)"
+	@set -o pipefail; catkin_lint -W1 --strict $(CURDIR) --ignore missing_directory 2>&1 \
+	  | grep -v -e 'cannot load rosdep database' -e 'unknown dependencies will be ignored'
 
 unit: build
 	@echo "== pytest (no ROS master)"
