@@ -8,6 +8,7 @@ import unittest
 
 import rospy
 import rostest
+from std_msgs.msg import String
 
 from omni_nav.core.robot import load_robot
 
@@ -30,7 +31,8 @@ class BadParams(unittest.TestCase):
         node = subprocess.Popen(['rosrun', 'omni_nav', 'pid_controller', '__name:=pid_switch', '_robot:=mecanum'],
                                 stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         try:
-            rospy.wait_for_service('/pid_switch/set_parameters', 30.0)       # up, gains seeded
+            # Up to its end: the status is latched last (a SIGINT earlier can hit rosrun before its exec).
+            rospy.wait_for_message('/pid_switch/status', String, 30.0)
             self.assertEqual(rospy.get_param('/pid_switch/gains_robot'), 'mecanum')
             self.assertEqual(rospy.get_param('/pid_switch/kp_x'), load_robot('mecanum').kp[0])
         finally:

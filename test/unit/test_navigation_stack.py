@@ -318,3 +318,21 @@ def test_the_stack_aborts_a_stalled_goal_with_the_reason(mecanum):
         if stack.aborted:
             break
     assert stack.aborted and stack.failure.startswith('stalled') and '4 s' in stack.failure
+
+
+def test_a_path_ending_where_the_footprint_cannot_be_ends_where_it_fits(mecanum):
+    """move_base's planners move a goal in a wall to the nearest pose their inscribed circle fits:
+    1 cm from the wall here, inside the padded footprint's configuration space.  The path ends
+    instead at its last point the footprint fits, and the result names that pose."""
+    grid = free_grid()
+    wall = int(round((2.0 + 3.0) / 0.05))                         # a wall from x = 2.0 m
+    grid.data[:, wall:wall + 4] = 100
+    subgoals = Subgoals(nav_params(mecanum, 'improved'))
+    path = [(0.05 * i, 0.0, 0.0) for i in range(40)]               # to x = 1.95, beside the wall
+    subgoals.start(path, (2.2, 0.0, 0.0), 0.0)
+    subgoals.step((0.0, 0.0, 0.0), 0.1, grid)
+    end = subgoals.horizon.goal
+    half_length = max(x for x, _ in mecanum.footprint)
+    assert end.x <= 2.0 - half_length                              # the footprint fits there
+    assert end.x > 2.0 - half_length - 0.2                         # and no farther back than needed
+    assert '(%.2f, 0.00)' % end.x in subgoals.success_text()

@@ -21,6 +21,8 @@ with the VFH switched off).  The footprint padding is one number
 import math
 from dataclasses import dataclass, replace
 
+import numpy as np
+
 from omni_nav.core.footprint import ConfigurationSpace
 from omni_nav.core.local_costmap import LocalCostmapParams
 from omni_nav.core.planner import GlobalPlanner, PlannerParams, PlanningError, path_length
@@ -181,7 +183,10 @@ class Subgoals:
     def step(self, pose, now, grid=None, vfh_status=None):
         """The subgoal for the robot at ``pose`` and the replan due now."""
         fresh_path = self.horizon.best_remaining == math.inf     # its first update is no progress
-        subgoal = self.horizon.update(pose, now, self.line_of_sight(grid, pose[2]))
+        los = self.line_of_sight(grid, pose[2])
+        if los is not None:
+            self._end_where_the_footprint_fits(los)
+        subgoal = self.horizon.update(pose, now, los)
         if not fresh_path and self.horizon.progress_time == now:
             self.progress_time = now
         blocked = self.params.replan_on_blocked and (self.horizon.path_blocked or
@@ -189,6 +194,21 @@ class Subgoals:
         reason = self.horizon.replan_reason(pose, now, blocked) if now >= self.retry_at - TIME_EPS else None
         stalled = now - self.progress_time > self.params.horizon.stall_timeout_s + TIME_EPS
         return SubgoalStep(subgoal, reason, stalled)
+
+    def _end_where_the_footprint_fits(self, los):
+        """A path whose end lies in the footprint's configuration-space obstacle ends instead at
+        its last point the footprint fits (seen once the costmap covers it).
+
+        An external planner (move_base's GlobalPlanner, navfn) moves a goal in a wall to the
+        nearest pose its inscribed circle fits, which the padded footprint may not: the robot
+        would press towards it along the wall for ever.  The goal the result names moves too.
+        """
+        blocked = los.blocked(self.horizon.points)
+        if not blocked[-1]:
+            return
+        free = np.nonzero(~blocked)[0]
+        if free.size:
+            self.horizon.end_at(int(free[-1]))
 
     def stall_text(self):
         return 'no progress towards the goal for %.0f s: the way stays blocked' % self.params.horizon.stall_timeout_s

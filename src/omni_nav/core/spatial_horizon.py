@@ -194,6 +194,12 @@ class SpatialHorizon:
         d = np.hypot(self.points[:, 0] - pose[0], self.points[:, 1] - pose[1])
         return float(d.min())
 
+    def end_at(self, index):
+        """End the path at its point ``index`` (the goal moves there, its yaw kept); progress is kept."""
+        self.points = self.points[:index + 1]
+        self.goal = Pose2D(float(self.points[-1][0]), float(self.points[-1][1]), self.goal.theta)
+        self.progress_index = min(self.progress_index, index)
+
     def goal_reached(self, pose):
         """Inside the xy and yaw tolerances of the goal."""
         return (math.dist(pose[:2], self.goal[:2]) <= self.params.xy_tolerance_m

@@ -230,15 +230,19 @@ class LineOfSight:
                           np.array([end[0]]), np.array([end[1]]), self.params.unknown_cost, 'max', skip)[0]
         return bool(cost < self.params.cost_threshold)
 
-    def first_blocked(self, points):
-        """Index of the first of ``points`` (n x 2) in a blocked cell, or None (off the costmap = free)."""
+    def blocked(self, points):
+        """Which of ``points`` (n x 2) lie in a blocked cell (off the costmap = free)."""
         cm = self.costmap
         pts = np.asarray(points, dtype=float).reshape(-1, 2)
         col, row = cm.world_to_cell(pts[:, 0], pts[:, 1])
         inside = cm.in_bounds(col, row)
         blocked = np.zeros(len(pts), dtype=bool)
         blocked[inside] = self.values[row[inside], col[inside]] >= self.params.cost_threshold
-        hits = np.nonzero(blocked)[0]
+        return blocked
+
+    def first_blocked(self, points):
+        """Index of the first of ``points`` (n x 2) in a blocked cell, or None (off the costmap = free)."""
+        hits = np.nonzero(self.blocked(points))[0]
         return int(hits[0]) if hits.size else None
 
 

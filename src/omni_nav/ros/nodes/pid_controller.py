@@ -102,10 +102,10 @@ class PidControllerNode:
         self.trajectory_pub = rospy.Publisher('~trajectory', Path, queue_size=1)
         if rospy.get_param('~clicked_point_waypoints', True):
             rospy.Subscriber('/clicked_point', PointStamped, self.on_clicked_point, queue_size=10)
-        self.publish_status(self.controller.status)
         self.period = 1.0 / rate
         threading.Thread(target=self.control_loop, name='control_loop', daemon=True).start()
         rospy.Timer(rospy.Duration(0.2), self.on_trajectory_timer)
+        self.publish_status(self.controller.status)            # last: the node is up
 
     @staticmethod
     def forget_other_robots_gains(robot):
