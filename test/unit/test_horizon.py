@@ -4,7 +4,7 @@ import math
 import numpy as np
 import pytest
 
-from omni_nav.core.spatial_horizon import HorizonParams, SpatialHorizon, circle_exit
+from omni_nav.core.spatial_horizon import HorizonParams, SpatialHorizon, chord_error, circle_exit
 
 
 def straight(n=101, length=10.0):
@@ -156,3 +156,39 @@ def test_a_hidden_subgoal_is_pulled_back_to_the_farthest_visible_path_point():
     sub = h.update((0.0, 0.0, 0.0), 0.0, FakeSight(0.93, 5.0))
     assert sub[:2] == pytest.approx(path[18][:2])                       # x = 0.90, the last one seen
     assert h.update((0.0, 0.0, 0.0), 0.1)[0] > 1.3                     # no wall: at L again
+
+
+def bend_path():
+    """3 m east, then north: a right-angle bend at (3, 0)."""
+    east = [(0.05 * i, 0.0, 0.0) for i in range(61)]
+    north = [(3.0, 0.05 * i, 0.0) for i in range(1, 61)]
+    return east + north
+
+
+@pytest.mark.parametrize('x', [2.2, 2.5, 2.8])
+def test_the_look_ahead_shrinks_on_a_bend_until_the_chord_keeps_close(x):
+    params = HorizonParams(max_chord_error_m=0.05, min_lookahead_m=0.25)
+    fixed, adaptive = SpatialHorizon(HorizonParams()), SpatialHorizon(params)
+    for h in (fixed, adaptive):
+        h.set_path(bend_path(), (3.0, 3.0, 0.0), 0.0)
+    pose = (x, 0.0, 0.0)
+    cut = fixed.update(pose, 0.1)
+    sub = adaptive.update(pose, 0.1)
+    pts = adaptive.points
+    assert chord_error(pts, pose[:2], (cut.x, cut.y, int(np.argmin(np.hypot(*(pts - (cut.x, cut.y)).T))) + 1),
+                       0) > 0.05                                  # L = 1 m cuts the bend
+    radius = math.dist(pose[:2], (sub.x, sub.y))
+    j = int(np.argmin(np.hypot(*(pts - (sub.x, sub.y)).T))) + 1
+    assert radius < 1.0 - 1e-9
+    assert chord_error(pts, pose[:2], (sub.x, sub.y, j), adaptive.progress_index) <= 0.05 or radius <= 0.25 + 1e-9
+
+
+def test_the_full_look_ahead_on_a_straight_and_the_thesis_rule_when_off():
+    adaptive = SpatialHorizon(HorizonParams(max_chord_error_m=0.05))
+    adaptive.set_path(bend_path(), (3.0, 3.0, 0.0), 0.0)
+    sub = adaptive.update((0.5, 0.0, 0.0), 0.1)
+    assert sub.x == pytest.approx(1.5) and sub.y == pytest.approx(0.0)
+    with pytest.raises(ValueError):
+        HorizonParams(min_lookahead_m=1.5).validate()           # longer than L
+    with pytest.raises(ValueError):
+        HorizonParams(max_chord_error_m=-0.1).validate()

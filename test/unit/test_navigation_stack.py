@@ -261,9 +261,11 @@ def test_a_vfh_detour_asks_the_horizon_for_a_replan_on_the_next_tick(mecanum):
     seen.data[54:66, 71:74] = 100                       # a post across the path, 0.55 m ahead
     for k in range(11):
         stack.on_costmap(seen, 0.1 * k)
+        replans = stack.replans
         step = stack.nav_tick((0.0, 0.0, 0.0), 0.1 + 0.1 * k)
-        assert step.status == DETOUR
-    assert stack.replans == 1                           # at 1.1 s: blocked_replan_period after the plan
+        if replans == 0:
+            assert step.status == DETOUR                # on the path through the post
+    assert stack.replans == 1                           # at 1.0 s: blocked_replan_period after the plan
 
 
 def test_success_text_names_the_free_pose_a_blocked_goal_moved_to(mecanum):

@@ -42,6 +42,19 @@ def test_path_following_with_integral_action_under_3_cm(robot_name):
     assert mean_err < 0.03
 
 
+@pytest.mark.parametrize('robot_name', ['omni', 'mecanum'])
+def test_the_s_course_is_followed_within_2_cm(robot_name):
+    """Default stack, P Kp 2, the S-shape walls in the map: the look-ahead shrinks on the bends
+    (improved preset), so the robot no longer cuts them (fixed L = 1 m: 5.4 and 10.1 cm)."""
+    robot = load_robot(robot_name)
+    world = load_world(os.path.join(MAPS, 'world_course.yaml'))
+    run = run_scenario(Scenario(robot, world.start, [world.goal], world=world, nav=nav_params(robot, 'improved'),
+                                params=ControllerParams(kp=(2.0,) * 3), timeout_s=60.0))
+    assert run.reached and run.collisions == 0
+    mean_err, max_err = run.path_tracking_error()
+    assert mean_err <= 0.02 and max_err <= 0.06
+
+
 def test_the_thesis_vfh_is_stuck_in_front_of_the_obstacle_and_holds_still():
     """Section 6.3.1 as written (point robot, threshold 50 on the inflated costmap) in front
     of a wide obstacle: no direction is admissible down to the minimum radius, so the robot

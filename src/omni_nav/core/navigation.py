@@ -62,6 +62,11 @@ class NavParams:
         return replace(self, **changes)
 
 
+# The improved preset's horizon: a look-ahead that shrinks on bends (measured on the S-shape course,
+# bench/RESULTS.md: mean distance from the plan 5.4 -> 1.5 cm omni, 10.1 -> 1.2 cm mecanum).
+IMPROVED_HORIZON = {'max_chord_error_m': 0.05, 'min_lookahead_m': 0.25}
+
+
 def nav_params(robot, preset='improved', padding_m=None, **horizon):
     """The stack of ``preset`` for ``robot`` (a :class:`omni_nav.core.robot.Robot`).
 
@@ -86,6 +91,8 @@ def nav_params(robot, preset='improved', padding_m=None, **horizon):
                           vfh.footprint_padding_m)
     costmap = LocalCostmapParams(inscribed_radius_m=robot.inscribed_radius_m,
                                  inflation_radius_m=max(0.55, robot.inscribed_radius_m + 0.1)).validate()
+    if preset == 'improved':
+        horizon = dict(IMPROVED_HORIZON, **horizon)
     return NavParams(preset, planner, HorizonParams(**horizon).validate(), costmap, vfh,
                      observed_obstacles=observed, line_of_sight=los, replan_on_blocked=replan_blocked)
 

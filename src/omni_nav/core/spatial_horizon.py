@@ -8,6 +8,15 @@ backwards); once the rest of the path lies within L the goal itself, with
 its orientation.  Two modes: ``continuous`` (a new subgoal every cycle, the
 thesis's choice) and ``stepwise`` (the next one when the previous is reached).
 
+Beyond the thesis (``max_chord_error_m`` > 0, the ``improved`` preset): the
+look-ahead shrinks where the path bends, down to ``min_lookahead_m``, until
+the straight line from the robot to the subgoal stays within
+``max_chord_error_m`` of the path it replaces (:func:`chord_error`).  With a
+fixed L the robot heads for a chord and cuts every bend by up to L²/8R; on
+straights the full L is kept (the idea behind Regulated Pure Pursuit's
+adaptive look-ahead, measured here by the chord itself).  A short subgoal
+also slows the P controller ahead of the bend, not inside it.
+
 It also decides when the global path must be planned again: the robot is
 farther than ``max_path_deviation_m`` from the path, it made no progress for
 ``progress_timeout_s``, ``replan_period_s`` has passed, or (with a
@@ -47,6 +56,8 @@ class HorizonParams:
     switch_ratio: float = 0.9             # periodic replan: take it only if shorter than this x remaining
     max_replan_failures: int = 5          # then the goal is aborted
     stall_timeout_s: float = 20.0         # no progress towards the goal for this long, over all plans: abort
+    max_chord_error_m: float = 0.0        # > 0: shrink L on bends until the chord is this close; 0 = thesis
+    min_lookahead_m: float = 0.25         # ... but not below this [m]
 
     def validate(self):
         if not (math.isfinite(self.lookahead_m) and self.lookahead_m > 0):
@@ -64,6 +75,10 @@ class HorizonParams:
             raise ValueError('replan_period_s must be >= 0 and switch_ratio in (0, 1]')
         if self.max_replan_failures < 1:
             raise ValueError('max_replan_failures must be >= 1')
+        if not (math.isfinite(self.max_chord_error_m) and self.max_chord_error_m >= 0):
+            raise ValueError('max_chord_error_m must be >= 0 (0 = a fixed look-ahead)')
+        if not 0 < self.min_lookahead_m <= self.lookahead_m:
+            raise ValueError('min_lookahead_m must be in (0, lookahead_m]')
         if self.mode == STEPWISE and self.subgoal_reached_m >= self.lookahead_m:
             raise ValueError('stepwise mode needs subgoal_reached_m < lookahead_m')
         return self
@@ -78,6 +93,21 @@ def nearest_index(points, position, start=0, window=None):
     seg = points[start:stop]
     d2 = (seg[:, 0] - position[0]) ** 2 + (seg[:, 1] - position[1]) ** 2
     return start + int(np.argmin(d2))
+
+
+def chord_error(points, position, exit_point, start):
+    """Largest distance [m] of the path points from ``start`` up to the exit point's segment
+    from the straight line between ``position`` and the exit point (x, y, segment index)."""
+    x, y, j = exit_point
+    seg = points[start:j]
+    dx, dy = x - position[0], y - position[1]
+    length = math.hypot(dx, dy)
+    if len(seg) == 0 or length < 1e-9:
+        return 0.0
+    return float(np.max(np.abs((seg[:, 0] - position[0]) * dy - (seg[:, 1] - position[1]) * dx)) / length)
+
+
+LOOKAHEAD_STEP_M = 0.1   # the adaptive look-ahead shrinks in these steps
 
 
 def circle_exit(points, position, radius, start):
@@ -157,7 +187,7 @@ class SpatialHorizon:
         if p.mode == STEPWISE and self.subgoal is not None \
                 and math.dist(pos, self.subgoal[:2]) > p.subgoal_reached_m:
             return self.subgoal
-        exit_point = circle_exit(self.points, pos, p.lookahead_m, self.progress_index)
+        exit_point = self._exit(pos)
         if exit_point is None:
             self.subgoal = self.goal
             return self.subgoal
@@ -171,6 +201,18 @@ class SpatialHorizon:
             yaw = self.goal.theta
         self.subgoal = Pose2D(x, y, yaw)
         return self.subgoal
+
+    def _exit(self, pos):
+        """Where the path leaves the look-ahead circle; with ``max_chord_error_m`` the circle
+        shrinks (to ``min_lookahead_m``) until the chord to that point keeps close to the path."""
+        p = self.params
+        radius = p.lookahead_m
+        while True:
+            exit_point = circle_exit(self.points, pos, radius, self.progress_index)
+            if exit_point is None or p.max_chord_error_m <= 0 or radius <= p.min_lookahead_m or \
+                    chord_error(self.points, pos, exit_point, self.progress_index) <= p.max_chord_error_m:
+                return exit_point
+            radius = max(p.min_lookahead_m, radius - LOOKAHEAD_STEP_M)
 
     def _blocked_ahead(self, pos, line_of_sight):
         """True when the path ahead, from 0.3 m to 2 L from the robot, crosses a blocked cell.

@@ -52,7 +52,8 @@ from omni_nav.ros.frames import FrameError, FrameTransformer
 from omni_nav.ros.params import get_float, run_node, stack_params_from_ros
 from omni_nav.ros.waiting import Ticker, wait_until
 
-CONFIG_KEYS = ('lookahead_m', 'mode', 'subgoal_orientation', 'subgoal_reached_m', 'xy_tolerance_m',
+CONFIG_KEYS = ('lookahead_m', 'max_chord_error_m', 'min_lookahead_m',
+               'mode', 'subgoal_orientation', 'subgoal_reached_m', 'xy_tolerance_m',
                'yaw_tolerance_rad', 'max_path_deviation_m', 'progress_timeout_s', 'replan_period_s',
                'switch_ratio', 'blocked_replan_period_s', 'max_replan_failures', 'stall_timeout_s')
 
