@@ -18,7 +18,7 @@ from omni_nav.core.position_controller import ControllerParams
 from omni_nav.core.robot import load_robot
 from omni_nav.core.thesis_experiments import EXPERIMENTS, MECANUM_WAYPOINTS
 from omni_nav.core.navigation import nav_params
-from omni_nav.sim.runner import Scenario, run_scenario
+from omni_nav.sim.runner import Scenario, distances_to_polyline, run_scenario
 from omni_nav.sim.world import load_world
 from omni_nav.tools.step_analysis import AXES, axis_metrics
 
@@ -64,13 +64,14 @@ def lookahead():
     robot = load_robot('omni')
     world = load_world(os.path.join(MAPS, 'world_course.yaml'))
     print('\n### Look-ahead distance (Figs. 6.5-6.7): omni robot, the S-shape course (walls mapped), '
-          'improved stack, Kp 2\n')
+          'improved stack with a fixed L, Kp 2\n')
     print('| L [m] | mode | reached | time [s] | mean / max distance from the plan [m] | collisions |')
     print('|---|---|---|---|---|---|')
     curves = []
     for mode in ('continuous', 'stepwise'):
         for L in (0.5, 1.0, 1.5, 2.0, 2.5):
-            nav = nav_params(robot, 'improved', lookahead_m=L, mode=mode, subgoal_reached_m=min(0.3, L / 2))
+            nav = nav_params(robot, 'improved', lookahead_m=L, mode=mode, subgoal_reached_m=min(0.3, L / 2),
+                             max_chord_error_m=0.0, min_lookahead_m=min(0.25, L))
             run = run_scenario(Scenario(robot, world.start, [world.goal], world=world, nav=nav, timeout_s=90.0,
                                         params=ControllerParams(kp=(2.0,) * 3)))
             mean, worst = run.path_tracking_error()
@@ -79,6 +80,58 @@ def lookahead():
             if mode == 'continuous':
                 curves.append((L, run))
     plot_runs(os.path.join(PLOTS, 'lookahead.png'), world, curves, 'look-ahead L [m]')
+
+
+BEND_VARIANTS = (('fixed L 1.0 m (thesis)', dict(max_chord_error_m=0.0)),
+                 ('fixed L 0.5 m', dict(max_chord_error_m=0.0, lookahead_m=0.5)),
+                 ('adaptive: chord 0.03 m, L >= 0.3 m', dict(max_chord_error_m=0.03, min_lookahead_m=0.3)),
+                 ('adaptive: chord 0.05 m, L >= 0.3 m', dict(max_chord_error_m=0.05, min_lookahead_m=0.3)),
+                 ('adaptive: chord 0.03 m, L >= 0.25 m', dict(max_chord_error_m=0.03, min_lookahead_m=0.25)),
+                 ('adaptive: chord 0.05 m, L >= 0.25 m (improved default)', {}),
+                 ('adaptive: chord 0.03 m, L >= 0.2 m', dict(max_chord_error_m=0.03, min_lookahead_m=0.2)))
+
+
+def bends():
+    """Issue 17's look-ahead lever on the S-shape course: the variants side by side."""
+    world = load_world(os.path.join(MAPS, 'world_course.yaml'))
+    print('\n### Path following on bends: the adaptive look-ahead (S-shape course, improved stack, P Kp 2)\n')
+    print('Distance from the first plan, mean over time / max; goal: mean <= 0.02 m, max <= 0.06 m, time no '
+          'worse than with the fixed L (issue: 14.8 s omni, 10.9 s mecanum).\n')
+    print('| variant | omni: time [s], mean / max [m] | mecanum: time [s], mean / max [m] |')
+    print('|---|---|---|')
+    errors = {}
+    for label, changes in BEND_VARIANTS:
+        cells = []
+        for robot_name in ('omni', 'mecanum'):
+            robot = load_robot(robot_name)
+            run = run_scenario(Scenario(robot, world.start, [world.goal], world=world,
+                                        nav=nav_params(robot, 'improved', **changes),
+                                        params=ControllerParams(kp=(2.0,) * 3), timeout_s=60.0))
+            mean, worst = run.path_tracking_error()
+            cells.append('%s%.1f, %.3f / %.3f' % ('' if run.reached else 'NOT REACHED ', run.time_to_goal_s,
+                                                  mean, worst))
+            if robot_name == 'omni' and label.startswith(('fixed L 1.0', 'adaptive: chord 0.05 m, L >= 0.25')):
+                errors[label] = run
+        print('| %s | %s |' % (label, ' | '.join(cells)))
+    plot_runs(os.path.join(PLOTS, 'bends.png'), world, list(errors.items()), 'omni,')
+    plot_error_along_path(os.path.join(PLOTS, 'bends_error.png'), errors)
+
+
+def plot_error_along_path(path, runs):
+    """Distance from the plan against the distance travelled, one curve per run."""
+    import matplotlib
+    matplotlib.use('Agg')
+    import matplotlib.pyplot as plt
+    fig, ax = plt.subplots(figsize=(8, 3.5))
+    for label, run in runs.items():
+        travelled = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(run.pose[:, :2], axis=0).T))])
+        ax.plot(travelled, distances_to_polyline(run.pose[:, :2], np.asarray(run.plan)[:, :2]), label=label)
+    ax.set_xlabel('distance travelled [m]')
+    ax.set_ylabel('distance from the plan [m]')
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=80)
+    plt.close(fig)
 
 
 def obstacles():
@@ -162,7 +215,9 @@ def main():
     lookahead()
     obstacles()
     path_following()
-    print('\nPlots: bench/plots/lookahead.png, bench/plots/obstacles_*.png')
+    bends()
+    print('\nPlots: bench/plots/lookahead.png, bench/plots/obstacles_*.png, bench/plots/bends.png, '
+          'bench/plots/bends_error.png')
 
 
 if __name__ == '__main__':
