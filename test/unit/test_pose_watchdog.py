@@ -8,20 +8,29 @@ from omni_nav.core.pose_watchdog import PoseWatchdog
 TIMEOUT, PERIOD = 0.05, 0.01
 
 
-def first_stale_tick(watchdog, phase):
-    """Ticks at phase + k * PERIOD after a last pose at t = 0: the first stale one."""
-    k = 0
-    while not watchdog.stale(phase + k * PERIOD):
+def stream(watchdog, t0, t1, delay=0.002, rate=120.0):
+    """Poses stamped every 1/rate from t0 to t1, arriving ``delay`` later; returns the last stamp."""
+    k, t = 0, t0
+    while t <= t1 + 1e-12:
+        watchdog.note(t, t + delay)
         k += 1
-    return phase + k * PERIOD
+        t = t0 + k / rate
+    return t0 + (k - 1) / rate
+
+
+def first_stale_tick(watchdog, start):
+    t = start
+    while not watchdog.stale(t):
+        t += PERIOD
+    return t
 
 
 @pytest.mark.parametrize('phase', [0.0, 0.0001, 0.0033, 0.0083, 0.00999])
 def test_the_stop_tick_is_never_past_the_deadline_whatever_the_phase(phase):
     watchdog = PoseWatchdog(TIMEOUT, PERIOD)
-    watchdog.note(0.0, 0.0)
-    stop = first_stale_tick(watchdog, phase)
-    assert TIMEOUT - PERIOD < stop <= TIMEOUT + 1e-12
+    last = stream(watchdog, 0.5, 1.0, delay=0.0)
+    stop = first_stale_tick(watchdog, 1.0 + phase)
+    assert TIMEOUT - PERIOD < stop - last <= TIMEOUT + 1e-9
 
 
 def test_poses_at_the_mocap_rate_never_go_stale():
@@ -32,34 +41,40 @@ def test_poses_at_the_mocap_rate_never_go_stale():
         assert not watchdog.stale(t + 0.008)
 
 
-def test_age_is_counted_from_the_stamp_not_from_the_arrival():
+def test_a_pose_read_late_by_a_busy_receiver_is_timed_from_its_stamp():
+    """The receiver read /clock ahead of a pose waiting on its socket: the pose made at
+    last + 8.3 ms is read 30 ms late, and ages from its stamp plus the stream's usual delay."""
     watchdog = PoseWatchdog(TIMEOUT, PERIOD)
-    watchdog.note(1.0, 1.03)                   # 30 ms in transport
-    assert watchdog.age(1.03) == pytest.approx(0.03)
-    assert not watchdog.stale(1.031)           # its next tick (1.041) is before 1.05
-    assert watchdog.stale(1.041)               # its next tick (1.051) would be past
+    last = stream(watchdog, 0.5, 1.0)
+    made = last + 1 / 120.0
+    watchdog.note(made, made + 0.032)
+    assert watchdog.age(made + 0.032) == pytest.approx(0.032 - 0.002, abs=0.002)
+    assert not watchdog.stale(made + 0.032)
+    assert watchdog.stale(made + 0.002 + TIMEOUT - PERIOD + 0.002)     # the deadline still holds
 
 
-def test_a_pose_born_stale_stops_and_reports_its_transport_delay():
-    watchdog = PoseWatchdog(TIMEOUT, PERIOD)
-    watchdog.note(1.0, 1.2)
-    assert watchdog.stale(1.2)
-    assert watchdog.transport_delay == pytest.approx(0.2)
+def test_a_constant_latency_or_a_clock_offset_is_absorbed():
+    for delay in (0.1, -4.0):                  # 100 ms late mocap; stamps from a host 4 s ahead
+        watchdog = PoseWatchdog(TIMEOUT, PERIOD)
+        last = stream(watchdog, 1.0, 3.0, delay=delay)
+        assert not watchdog.stale(last + delay + 0.005)
+        assert watchdog.stale(last + delay + TIMEOUT)
 
 
-def test_a_stamp_ahead_of_the_clock_is_aged_from_its_arrival():
-    watchdog = PoseWatchdog(TIMEOUT, PERIOD)
-    watchdog.note(5.0, 1.0)                    # a host clock 4 s ahead
-    assert watchdog.clock_ahead
-    assert watchdog.age(1.02) == pytest.approx(0.02)
-    assert watchdog.stale(1.045)
+def test_a_latency_jump_stops_the_robot_until_the_floor_has_risen():
+    watchdog = PoseWatchdog(TIMEOUT, PERIOD, floor_rise=0.02)
+    stream(watchdog, 0.5, 1.0, delay=0.002)
+    watchdog.note(1.01, 1.01 + 0.2)            # the network now delays by 200 ms
+    assert watchdog.stale(1.21) and watchdog.late_by == pytest.approx(0.198, abs=0.01)
+    last = stream(watchdog, 1.01, 12.0, delay=0.2)
+    assert not watchdog.stale(last + 0.2 + 0.005)     # the floor has followed (0.02 s per s)
 
 
 def test_a_zero_stamp_uses_the_arrival_and_an_older_pose_never_rewinds_the_deadline():
     watchdog = PoseWatchdog(TIMEOUT, PERIOD)
     watchdog.note(0.0, 2.0)
     assert watchdog.age(2.0) == 0.0
-    watchdog.note(1.99, 2.01)                  # out of order: the newer pose counts
+    watchdog.note(1.95, 2.01)                  # out of order and late: the newer pose counts
     assert watchdog.age(2.02) == pytest.approx(0.02)
 
 

@@ -7,12 +7,16 @@ own clock (a loaded host, where one thread reads a backlog of ``/clock``
 before another reads the pose waiting on its socket) stops the robot while
 poses arrive in time.  This watchdog instead
 
-- ages a pose from its header stamp, where the data was made (the receive
-  time when the stamp is zero, or when it lies ahead of the receiver's
-  clock: a clock offset is never taken as freshness);
+- times a pose from its header stamp, where the data was made, plus the
+  stream's transport delay: the floor of (arrival - stamp) over the stream,
+  which rises by at most ``floor_rise`` seconds per second.  A pose read late
+  by a busy receiver is timed as when it could have arrived; a constant
+  latency (100 ms late mocap) or a clock offset between hosts is absorbed by
+  the floor; a stream that stops, or whose latency jumps, goes stale;
 - declares the pose stale at the first tick after which the *next* tick
   would be past the deadline, so the zero command goes out no later than
-  ``timeout_s`` after the pose was made, whatever the phase of the ticks.
+  ``timeout_s`` after the pose could have arrived, whatever the phase of the
+  ticks.
 
 Time comes from the caller.
 """
@@ -22,7 +26,7 @@ import math
 class PoseWatchdog:
     """Deadline ``timeout_s`` after the newest pose, checked at ticks ``period_s`` apart."""
 
-    def __init__(self, timeout_s, period_s):
+    def __init__(self, timeout_s, period_s, floor_rise=0.02):
         if not (math.isfinite(timeout_s) and timeout_s > 0):
             raise ValueError('pose timeout must be a positive number, got %r' % (timeout_s,))
         if not (math.isfinite(period_s) and 0 < period_s < timeout_s):
@@ -30,28 +34,39 @@ class PoseWatchdog:
                              'timeout (%r s)' % (period_s, timeout_s))
         self.timeout_s = float(timeout_s)
         self.period_s = float(period_s)
-        self.made = None              # when the newest pose was made [s]
-        self.transport_delay = 0.0    # received - stamp of the newest pose [s]; < 0: stamp ahead
-        self.clock_ahead = False      # the newest stamp was ahead of the receiver's clock
+        self.floor_rise = float(floor_rise)
+        self.reset()
+
+    def reset(self):
+        """Forget the stream (the clock jumped back: a restarted simulation)."""
+        self.arrival = None           # when the newest pose could have arrived [s]
+        self.delay_floor = None       # the stream's transport delay (arrival - stamp) [s]
+        self.delay = 0.0              # arrival - stamp of the newest pose [s]
+        self.received = None
 
     def note(self, stamp, received):
-        """A pose stamped ``stamp`` (0: none) arrived at ``received``; return when it was made."""
+        """A pose stamped ``stamp`` (0: none, its arrival is used) arrived at ``received``."""
         stamp = float(stamp) if stamp and math.isfinite(stamp) else received
-        self.transport_delay = received - stamp
-        self.clock_ahead = -self.transport_delay > self.timeout_s
-        made = min(stamp, received)
-        if self.made is None or made >= self.made:
-            self.made = made
-        return self.made
+        self.delay = received - stamp
+        if self.delay_floor is None:
+            self.delay_floor = self.delay
+        else:
+            risen = self.delay_floor + self.floor_rise * max(0.0, received - self.received)
+            self.delay_floor = min(self.delay, risen)
+        self.received = received
+        arrival = stamp + self.delay_floor
+        if self.arrival is None or arrival >= self.arrival:
+            self.arrival = arrival
+
+    @property
+    def late_by(self):
+        """How much later than the stream's usual delay the newest pose arrived [s]."""
+        return 0.0 if self.delay_floor is None else self.delay - self.delay_floor
 
     def age(self, now):
-        """Age of the newest pose at ``now`` [s]; inf before the first."""
-        return math.inf if self.made is None else now - self.made
+        """Time since the newest pose could have arrived [s]; inf before the first."""
+        return math.inf if self.arrival is None else now - self.arrival
 
     def stale(self, now):
         """True once the tick after ``now`` would come later than the deadline."""
         return self.age(now) + self.period_s > self.timeout_s
-
-    def reset(self):
-        """Forget the poses (the clock jumped back: a restarted simulation)."""
-        self.made = None

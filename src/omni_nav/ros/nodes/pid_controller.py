@@ -3,8 +3,8 @@
 A 100 Hz loop, independent of the pose callback (section 5.1.2), runs the
 three PIDs on the newest pose and publishes the body-frame ``cmd_vel``.
 The zero command goes out no later than ``~pose_timeout`` (50 ms) after the
-newest pose was made (its header stamp; core.pose_watchdog), and the robot
-drives again with the next fresh pose.
+newest pose could have arrived (its header stamp plus the stream's transport
+delay; core.pose_watchdog), and the robot drives again with the next fresh pose.
 
 | parameter | default | meaning |
 |---|---|---|
@@ -12,7 +12,7 @@ drives again with the next fresh pose.
 | ~robot | omni | robot YAML: initial gains when kp_x, ... are not set (or were another robot's) |
 | ~gains_robot | (this robot) | the robot the kp_x, ... on the server belong to |
 | ~rate | 100.0 | control timer [Hz] |
-| ~pose_timeout | 0.05 | the zero command is out by this long after the newest pose's stamp [s] |
+| ~pose_timeout | 0.05 | the zero command is out by this long after the newest pose (stamp + transport delay) [s] |
 | ~frame_id | map | frame of poses and set-points (empty set-point frame = this) |
 | ~clicked_point_waypoints | true | RViz "Publish Point" appends a waypoint (the thesis's joystick) |
 | ~trajectory_length | 600 | poses kept in ``~trajectory`` (sampled at 5 Hz) |
@@ -241,10 +241,10 @@ class PidControllerNode:
             return None if self.watchdog.stale(now) else self.pose
 
     def warn_stale(self):
-        delay = self.watchdog.transport_delay
-        if delay > self.pose_timeout:
-            why = 'poses arrive %.0f ms after their stamp (transport latency, or a clock offset ' \
-                  'between hosts)' % (delay * 1e3)
+        late = self.watchdog.late_by
+        if late > self.pose_timeout:
+            why = 'poses arrive %.0f ms later than the stream\'s usual %.0f ms after their stamp' % (
+                late * 1e3, self.watchdog.delay_floor * 1e3)
         else:
             why = 'no pose for %.0f ms' % (self.watchdog.age(rospy.get_time()) * 1e3)
         rospy.logwarn_throttle(1.0, 'pid_controller: %s, stopping' % why)
@@ -260,10 +260,6 @@ class PidControllerNode:
                 self.warn_stale()
             self.publish_status(STALE if self.pose is not None else self.controller.status)
             return
-        if self.watchdog.clock_ahead:
-            rospy.logwarn_throttle(10.0, 'pid_controller: pose stamps are %.0f ms ahead of this '
-                                   'host\'s clock; ageing poses from their arrival'
-                                   % (-self.watchdog.transport_delay * 1e3))
         if dt <= 0.0:
             return
         limit, received = self.speed_limit
