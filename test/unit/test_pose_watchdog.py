@@ -48,7 +48,7 @@ def test_a_pose_read_late_by_a_busy_receiver_is_timed_from_its_stamp():
     last = stream(watchdog, 0.5, 1.0)
     made = last + 1 / 120.0
     watchdog.note(made, made + 0.032)
-    assert watchdog.age(made + 0.032) == pytest.approx(0.032 - 0.002, abs=0.002)
+    assert watchdog.age(made + 0.032) == pytest.approx(0.032 - 0.002, abs=0.001)
     assert not watchdog.stale(made + 0.032)
     assert watchdog.stale(made + 0.002 + TIMEOUT - PERIOD + 0.002)     # the deadline still holds
 
@@ -61,13 +61,13 @@ def test_a_constant_latency_or_a_clock_offset_is_absorbed():
         assert watchdog.stale(last + delay + TIMEOUT)
 
 
-def test_a_latency_jump_stops_the_robot_until_the_floor_has_risen():
-    watchdog = PoseWatchdog(TIMEOUT, PERIOD, floor_rise=0.02)
+def test_a_latency_jump_stops_the_robot_until_the_median_has_followed():
+    watchdog = PoseWatchdog(TIMEOUT, PERIOD, window=50)
     stream(watchdog, 0.5, 1.0, delay=0.002)
     watchdog.note(1.01, 1.01 + 0.2)            # the network now delays by 200 ms
     assert watchdog.stale(1.21) and watchdog.late_by == pytest.approx(0.198, abs=0.01)
     last = stream(watchdog, 1.01, 12.0, delay=0.2)
-    assert not watchdog.stale(last + 0.2 + 0.005)     # the floor has followed (0.02 s per s)
+    assert not watchdog.stale(last + 0.2 + 0.005)     # the median has followed (after 25 poses)
 
 
 def test_a_zero_stamp_uses_the_arrival_and_an_older_pose_never_rewinds_the_deadline():
@@ -90,3 +90,16 @@ def test_no_pose_is_stale_and_reset_forgets():
 def test_bad_timeouts_are_refused(timeout, period):
     with pytest.raises(ValueError):
         PoseWatchdog(timeout, period)
+
+
+def test_a_jittery_receiver_clock_never_makes_a_false_stop():
+    """A loaded receiver: its clock lags now and then (a pose seems to arrive before it was made)
+    and it reads some poses late; every pose still comes at 120 Hz, so no tick is stale."""
+    import random
+    rng = random.Random(3)
+    watchdog = PoseWatchdog(TIMEOUT, PERIOD)
+    for k in range(1, 2400):
+        stamp = 1.0 + k / 120.0
+        jitter = rng.choice([0.002] * 8 + [-0.03, 0.035])
+        watchdog.note(stamp, stamp + jitter)
+        assert not watchdog.stale(stamp + 0.008), k

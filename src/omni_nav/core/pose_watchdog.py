@@ -8,11 +8,12 @@ before another reads the pose waiting on its socket) stops the robot while
 poses arrive in time.  This watchdog instead
 
 - times a pose from its header stamp, where the data was made, plus the
-  stream's transport delay: the floor of (arrival - stamp) over the stream,
-  which rises by at most ``floor_rise`` seconds per second.  A pose read late
-  by a busy receiver is timed as when it could have arrived; a constant
-  latency (100 ms late mocap) or a clock offset between hosts is absorbed by
-  the floor; a stream that stops, or whose latency jumps, goes stale;
+  stream's usual transport delay: the median of (arrival - stamp) over the
+  last ``window`` poses.  A pose read late by a busy receiver (or early, by a
+  receiver whose clock lags) is timed as when it usually arrives; a constant
+  latency (100 ms late mocap) or a clock offset between hosts is absorbed;
+  a stream that stops goes stale, and so, until the median has followed, does
+  one whose latency jumps;
 - declares the pose stale at the first tick after which the *next* tick
   would be past the deadline, so the zero command goes out no later than
   ``timeout_s`` after the pose could have arrived, whatever the phase of the
@@ -20,13 +21,15 @@ poses arrive in time.  This watchdog instead
 
 Time comes from the caller.
 """
+import collections
 import math
+import statistics
 
 
 class PoseWatchdog:
     """Deadline ``timeout_s`` after the newest pose, checked at ticks ``period_s`` apart."""
 
-    def __init__(self, timeout_s, period_s, floor_rise=0.02):
+    def __init__(self, timeout_s, period_s, window=50):
         if not (math.isfinite(timeout_s) and timeout_s > 0):
             raise ValueError('pose timeout must be a positive number, got %r' % (timeout_s,))
         if not (math.isfinite(period_s) and 0 < period_s < timeout_s):
@@ -34,34 +37,30 @@ class PoseWatchdog:
                              'timeout (%r s)' % (period_s, timeout_s))
         self.timeout_s = float(timeout_s)
         self.period_s = float(period_s)
-        self.floor_rise = float(floor_rise)
+        self.window = int(window)
         self.reset()
 
     def reset(self):
         """Forget the stream (the clock jumped back: a restarted simulation)."""
-        self.arrival = None           # when the newest pose could have arrived [s]
-        self.delay_floor = None       # the stream's transport delay (arrival - stamp) [s]
+        self.arrival = None           # when the newest pose usually arrives [s]
+        self.delays = collections.deque(maxlen=self.window)    # arrival - stamp of the last poses
+        self.usual_delay = None       # their median [s]
         self.delay = 0.0              # arrival - stamp of the newest pose [s]
-        self.received = None
 
     def note(self, stamp, received):
         """A pose stamped ``stamp`` (0: none, its arrival is used) arrived at ``received``."""
         stamp = float(stamp) if stamp and math.isfinite(stamp) else received
         self.delay = received - stamp
-        if self.delay_floor is None:
-            self.delay_floor = self.delay
-        else:
-            risen = self.delay_floor + self.floor_rise * max(0.0, received - self.received)
-            self.delay_floor = min(self.delay, risen)
-        self.received = received
-        arrival = stamp + self.delay_floor
+        self.delays.append(self.delay)
+        self.usual_delay = statistics.median(self.delays)
+        arrival = stamp + self.usual_delay
         if self.arrival is None or arrival >= self.arrival:
             self.arrival = arrival
 
     @property
     def late_by(self):
         """How much later than the stream's usual delay the newest pose arrived [s]."""
-        return 0.0 if self.delay_floor is None else self.delay - self.delay_floor
+        return 0.0 if self.usual_delay is None else self.delay - self.usual_delay
 
     def age(self, now):
         """Time since the newest pose could have arrived [s]; inf before the first."""

@@ -244,7 +244,7 @@ class PidControllerNode:
         late = self.watchdog.late_by
         if late > self.pose_timeout:
             why = 'poses arrive %.0f ms later than the stream\'s usual %.0f ms after their stamp' % (
-                late * 1e3, self.watchdog.delay_floor * 1e3)
+                late * 1e3, self.watchdog.usual_delay * 1e3)
         else:
             why = 'no pose for %.0f ms' % (self.watchdog.age(rospy.get_time()) * 1e3)
         rospy.logwarn_throttle(1.0, 'pid_controller: %s, stopping' % why)
