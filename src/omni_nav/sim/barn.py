@@ -36,6 +36,7 @@ class BarnCase:
     start: tuple
     goal: tuple
     reference_length_m: float
+    obstacle_fraction: float = math.nan      # of the field between the side walls
 
     def score(self, success, time_s):
         """Challenge score: success * OT / clip(T, 2 OT, 8 OT), OT = length / 2 m/s."""
@@ -59,11 +60,8 @@ def barn_indices(folder=None):
     return sorted(int(n[5:-4]) for n in names if n.startswith('grid_') and n.endswith('.npy'))
 
 
-def load_barn(index, folder=None, map_resolution=0.05):
-    """Build the :class:`BarnCase` of grid ``index``."""
-    folder = folder or barn_dir()
-    grid = np.load(os.path.join(folder, 'grid_files', 'grid_%d.npy' % index))
-    path = np.load(os.path.join(folder, 'path_files', 'path_%d.npy' % index))
+def barn_case(grid, name, map_resolution=0.05, index=None):
+    """The :class:`BarnCase` of a BARN grid (1 = obstacle); its reference length is nan until set."""
     rows_n, cols_n = grid.shape
     height_m = rows_n * CELL_M
     width = int(round((COURSE_X[1] - COURSE_X[0]) / map_resolution))
@@ -73,7 +71,7 @@ def load_barn(index, folder=None, map_resolution=0.05):
     data[:wall, :] = data[-wall:, :] = 100
     data[:, :wall] = data[:, -wall:] = 100
     static = GridMap(data, map_resolution, (COURSE_X[0], 0.0, 0.0))
-    inner = grid.astype(bool).copy()
+    inner = np.asarray(grid).astype(bool).copy()
     inner[0, :] = inner[-1, :] = False
 
     def field(xs, ys):
@@ -87,9 +85,16 @@ def load_barn(index, folder=None, map_resolution=0.05):
     centre_y = height_m / 2.0
     start = (-START_BEFORE_M, centre_y, 0.0)
     goal = ((cols_n - 1) * CELL_M + GOAL_AFTER_M, centre_y, 0.0)
-    world = World(static, sim_resolution=map_resolution, name='barn_%d' % index,
-                  start=start, goal=goal, extra_occupied=field)
-    pts = [(start[0], start[1])] + [((c + 0.5) * CELL_M, (r + 0.5) * CELL_M) for r, c in path] \
-        + [(goal[0], goal[1])]
-    length = sum(math.dist(a, b) for a, b in zip(pts[:-1], pts[1:]))
-    return BarnCase(index, world, start, goal, length)
+    world = World(static, sim_resolution=map_resolution, name=name, start=start, goal=goal, extra_occupied=field)
+    return BarnCase(index, world, start, goal, math.nan, float(inner[1:-1].mean()))
+
+
+def load_barn(index, folder=None, map_resolution=0.05):
+    """Build the :class:`BarnCase` of grid ``index``."""
+    folder = folder or barn_dir()
+    grid = np.load(os.path.join(folder, 'grid_files', 'grid_%d.npy' % index))
+    path = np.load(os.path.join(folder, 'path_files', 'path_%d.npy' % index))
+    case = barn_case(grid, 'barn_%d' % index, map_resolution, index)
+    pts = [case.start[:2]] + [((c + 0.5) * CELL_M, (r + 0.5) * CELL_M) for r, c in path] + [case.goal[:2]]
+    case.reference_length_m = sum(math.dist(a, b) for a, b in zip(pts[:-1], pts[1:]))
+    return case
