@@ -338,3 +338,16 @@ def test_a_path_ending_where_the_footprint_cannot_be_ends_where_it_fits(mecanum)
     assert end.x <= 2.0 - half_length                              # the footprint fits there
     assert end.x > 2.0 - half_length - 0.2                         # and no farther back than needed
     assert '(%.2f, 0.00)' % end.x in subgoals.success_text()
+
+
+def test_a_requested_goal_an_obstacle_now_covers_is_not_moved(mecanum):
+    """The path ends at the goal asked for, and a seen obstacle covers it: no silent success short
+    of it; the replan policy decides."""
+    grid = free_grid()
+    wall = int(round((2.0 + 3.0) / 0.05))
+    grid.data[:, wall:wall + 4] = 100
+    subgoals = Subgoals(nav_params(mecanum, 'improved'))
+    path = [(0.05 * i, 0.0, 0.0) for i in range(42)]               # to x = 2.05, inside the wall
+    subgoals.start(path, (2.05, 0.0, 0.0), 0.0)
+    subgoals.step((0.0, 0.0, 0.0), 0.1, grid)
+    assert subgoals.horizon.goal[:2] == pytest.approx((2.05, 0.0))

@@ -209,7 +209,11 @@ class Subgoals:
         An external planner (move_base's GlobalPlanner, navfn) moves a goal in a wall to the
         nearest pose its inscribed circle fits, which the padded footprint may not: the robot
         would press towards it along the wall for ever.  The goal the result names moves too.
+        Only a goal the planner already moved is moved again: a requested goal that an obstacle
+        now covers is left to the replan policy (replan, or abort).
         """
+        if math.dist(self.horizon.goal[:2], self.goal[:2]) <= self.params.horizon.xy_tolerance_m:
+            return
         blocked = los.blocked(self.horizon.points)
         if not blocked[-1]:
             return
