@@ -154,13 +154,23 @@ def test_ziegler_nichols_k_max_is_where_the_simulated_loop_starts_to_oscillate(d
     assert 1.0 / np.mean(np.diff(crossings[-10:])) == pytest.approx(zn.f_o, rel=0.03)
 
 
+# Table 5.2 of the thesis, written out: (Kp / K_max, Ki / (Kp f_o), Kd f_o / Kp).
+TABLE_5_2 = {'P': (0.50, 0.0, 0.0), 'PI': (0.45, 1.2, 0.0), 'PID': (0.60, 1.0, 0.125)}
+
+
+def table_5_2_gains(rule, k_max, f_o):
+    """(kp, ki, kd) of one Table 5.2 row, computed from the table above."""
+    a, b, c = TABLE_5_2[rule]
+    kp = a * k_max
+    return kp, b * kp * f_o, c * kp / f_o
+
+
 def test_ziegler_nichols_rules_of_table_5_2():
     zn = ziegler_nichols(0.807, 0.207)
     rules = zn.rules()
-    assert rules['P'][0] == pytest.approx(0.5 * zn.k_max)
-    assert rules['PI'][1] == pytest.approx(1.2 * rules['PI'][0] * zn.f_o)
-    assert rules['PID'][2] == pytest.approx(0.125 * rules['PID'][0] / zn.f_o)
-    assert rules['thesis start (P / 5)'][0] == pytest.approx(rules['P'][0] / 5)
+    for rule in TABLE_5_2:
+        assert rules[rule] == pytest.approx(table_5_2_gains(rule, zn.k_max, zn.f_o))
+    assert rules['thesis start (P / 5)'] == pytest.approx((0.1 * zn.k_max, 0.0, 0.0))
     # More delay in the loop lowers the ultimate gain.
     assert ziegler_nichols(0.807, 0.207, delay_samples=5).k_max < zn.k_max
 
@@ -173,13 +183,23 @@ def test_tune_pid_cli_prints_the_gains_and_judges_the_candidates(capsys):
             if line.startswith('| ') and line.split('|')[1].strip() in ('x', 'y', 'theta')}
     for axis, model in zip(('x', 'y', 'theta'), robot.model):
         zn = ziegler_nichols(model.k, model.tau_s, 0.01, 1)
-        assert float(rows[axis][4]) == pytest.approx(zn.k_max, abs=0.006)
-        assert float(rows[axis][6]) == pytest.approx(0.5 * zn.k_max, abs=0.006)
-    # Each candidate is judged on each axis; the thesis's final Kp 2 passes Table 5.1.
-    verdicts = {(line.split('|')[1].strip(), line.split('|')[2].strip()): line.split('|')[7].strip()
-                for line in out.splitlines() if line.count('|') == 8 and line.split('|')[2].strip() in
-                ('x', 'y', 'theta')}
+        cells = [c.strip() for c in rows[axis][2:10]]
+        printed = [float(v) for c in cells for v in c.split(',')]
+        p, pi, pid = (table_5_2_gains(rule, zn.k_max, zn.f_o) for rule in ('P', 'PI', 'PID'))
+        expected = [model.k, model.tau_s, zn.k_max, zn.f_o, p[0], pi[0], pi[1], pid[0], pid[1], pid[2],
+                    0.1 * zn.k_max]
+        # Each column is printed with 2 or 3 decimals: half a unit of the last one.
+        assert printed == pytest.approx(expected, abs=0.0051)
+    # Each candidate is judged on each axis against Table 5.1 (overshoot <= 5 %, error <= 0.04);
+    # the thesis's final Kp 2 passes it.
+    judged = [line.split('|') for line in out.splitlines() if line.count('|') == 8 and
+              line.split('|')[2].strip() in ('x', 'y', 'theta')]
+    verdicts = {(c[1].strip(), c[2].strip()): c[7].strip() for c in judged}
     assert len(verdicts) == 5 * 3
+    for c in judged:
+        overshoot, error = float(c[5]), float(c[6])
+        if overshoot > 5.0 or error > 0.04:
+            assert c[7].strip() == 'FAIL', c
     assert all(verdicts[('thesis final', axis)] == 'pass' for axis in ('x', 'y', 'theta'))
 
 
