@@ -351,3 +351,29 @@ def test_a_requested_goal_an_obstacle_now_covers_is_not_moved(mecanum):
     subgoals.start(path, (2.05, 0.0, 0.0), 0.0)
     subgoals.step((0.0, 0.0, 0.0), 0.1, grid)
     assert subgoals.horizon.goal[:2] == pytest.approx((2.05, 0.0))
+
+
+def test_progress_is_measured_along_the_route_over_all_its_plans(mecanum):
+    """Two routes offered in turn, the robot driven a little along each and back (the dither in
+    front of a cluster): the length to go never beats its best, so the goal stalls however
+    much the robot moves; driving on along one of them is progress."""
+    nav = nav_params(mecanum, 'improved', stall_timeout_s=5.0)
+    subgoals = Subgoals(nav)
+    below = [(0.1 * i, -0.05 * min(i, 80 - i), 0.0) for i in range(81)]
+    above = [(0.1 * i, 0.05 * min(i, 80 - i), 0.0) for i in range(81)]
+    subgoals.start(below, (8.0, 0.0, 0.0), 0.0)
+    stalled_at = None
+    for k in range(1, 200):
+        now = 0.1 * k
+        s = 0.05 * (k % 20 if k % 20 <= 10 else 20 - k % 20)     # 0 .. 0.5 m along and back
+        route = below if (k // 20) % 2 == 0 else above
+        i = int(round(s / 0.1))
+        if k % 20 == 0:
+            subgoals.replanned(route, 'blocked', route[0], now)
+        if subgoals.step(route[i], now).stalled:
+            stalled_at = now
+            break
+    assert stalled_at == pytest.approx(0.1 * 10 + 5.0, abs=0.11)   # best to go reached at 1 s
+    subgoals.start(below, (8.0, 0.0, 0.0), 0.0)
+    for k in range(1, 150):                                       # 0.5 m/s along one route
+        assert not subgoals.step(below[min(k // 2, 80)], 0.1 * k).stalled

@@ -7,6 +7,7 @@ import pytest
 from omni_nav.core.position_controller import ControllerParams
 from omni_nav.core.robot import load_robot
 from omni_nav.sim.barn import SUCCESS_RADIUS_M, TIME_LIMIT_S, load_barn
+from omni_nav.sim.barn_generator import generate, sweep
 from omni_nav.core.navigation import nav_params
 from omni_nav.sim.runner import Scenario, run_scenario
 from omni_nav.sim.world import load_world
@@ -108,3 +109,20 @@ def test_pi_on_the_course_passes_the_wall_tips():
                                 params=ControllerParams(kp=(1.5,) * 3, ki=(0.5,) * 3, integral_zone_m=0.15)))
     assert run.reached, run.failure
     assert run.collisions == 0
+
+
+def test_the_dither_in_front_of_a_cluster_ends_as_stalled_not_at_the_time_out():
+    """Generated world seed 32 (bench_generated's sweep; obstacle fraction 0.16), unsolved: the
+    robot enters a pocket above the reference route and each way out looks closed from near
+    (lidar hits narrow each gap by a cell) and open from afar, so the replans alternate.
+    Progress counted per path kept the goal alive to the 100 s time-out (83 replans); measured
+    along the route over all plans, it ends stall_timeout_s after the best length to go."""
+    robot = load_robot('mecanum')
+    case, _ = generate(*sweep(33)[32], robot.footprint)
+    nav = nav_params(robot, 'improved')
+    run = run_scenario(Scenario(robot, case.start, [case.goal], world=case.world, nav=nav,
+                                timeout_s=TIME_LIMIT_S, success_radius_m=SUCCESS_RADIUS_M, settle_after_s=0.0,
+                                params=ControllerParams(kp=(2.0, 2.0, 2.0)), stop_on_collision=True))
+    assert run.collisions == 0
+    assert not run.reached and run.failure.startswith('stalled')
+    assert run.t[-1] < TIME_LIMIT_S - nav.horizon.stall_timeout_s

@@ -146,10 +146,12 @@ class Subgoals:
     ``replan_on_blocked``: also the path ahead crossing the configuration
     space or the VFH not heading for the subgoal); after a failed make_plan
     the next attempt waits ``blocked_replan_period_s`` whatever the reason,
-    and ``max_replan_failures`` failures in a row abort the goal.  Replans
-    that succeed but bring the robot no nearer (the same blocked way back
-    each time) end the goal too: progress on any of its paths is tracked per
-    goal, and none for ``stall_timeout_s`` marks the step ``stalled``.
+    and ``max_replan_failures`` failures in a row abort the goal.
+
+    Progress is measured along the route, per goal: the length to go (path
+    length from the robot's projection to the goal) must fall below the
+    goal's best so far by ``min_progress_m``; none for ``stall_timeout_s``
+    marks the step ``stalled``, however often replans succeed.
     """
 
     def __init__(self, params):
@@ -176,6 +178,7 @@ class Subgoals:
         self.failures = 0
         self.retry_at = -math.inf
         self.progress_time = now
+        self.best_to_go = math.inf
         self._adopt(poses, now)
 
     def _adopt(self, poses, now):
@@ -189,12 +192,12 @@ class Subgoals:
 
     def step(self, pose, now, grid=None, vfh_status=None):
         """The subgoal for the robot at ``pose`` and the replan due now."""
-        fresh_path = self.horizon.best_remaining == math.inf     # its first update is no progress
         los = self.line_of_sight(grid, pose[2])
         if los is not None:
             self._end_where_the_footprint_fits(los)
         subgoal = self.horizon.update(pose, now, los)
-        if not fresh_path and self.horizon.progress_time == now:
+        if self.horizon.to_go_m < self.best_to_go - self.params.horizon.min_progress_m:
+            self.best_to_go = self.horizon.to_go_m
             self.progress_time = now
         blocked = self.params.replan_on_blocked and (self.horizon.path_blocked or
                                                      vfh_status in (DETOUR, STUCK))

@@ -156,6 +156,7 @@ class SpatialHorizon:
         self.path_time = now
         self.best_remaining = math.inf
         self.progress_time = now
+        self.to_go_m = math.inf
         self.path_blocked = False
 
     def _window(self):
@@ -179,9 +180,9 @@ class SpatialHorizon:
         # The first update of a path looks along all of it, later ones only ahead.
         window = None if self.subgoal is None else self._window()
         self.progress_index = nearest_index(self.points, pos, self.progress_index, window)
-        remaining = self.remaining_length() + math.dist(pos, self.points[self.progress_index])
-        if remaining < self.best_remaining - p.min_progress_m:
-            self.best_remaining = remaining
+        self.to_go_m = self.remaining_length() + math.dist(pos, self.points[self.progress_index])
+        if self.to_go_m < self.best_remaining - p.min_progress_m:
+            self.best_remaining = self.to_go_m
             self.progress_time = now
         self.path_blocked = line_of_sight is not None and self._blocked_ahead(pos, line_of_sight)
         if p.mode == STEPWISE and self.subgoal is not None \
