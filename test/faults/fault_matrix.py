@@ -145,7 +145,8 @@ class Matrix:
         self.report('pose_resume', result, 'resume_s')
         if 'error' not in result:
             self.rows['false_stops'].add([result['false_stops']])
-            self.rows['false_stops'].notes.append('%.0f s of driving per run' % result['driving_s'])
+            self.rows['false_stops'].notes.append('%.0f s of driving, pose stamps %.1f ms apart at most' % (
+                result['driving_s'], 1e3 * result['pose_gap_max_s']))
         else:
             self.report('false_stops', result, 'false_stops')
 

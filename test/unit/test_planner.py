@@ -231,3 +231,26 @@ def test_movingai_optimal_lengths(folder, name):
     for s in scenarios[::max(1, len(scenarios) // 12)]:
         cost, _, _ = search(mult, (s.start[1], s.start[0]), (s.goal[1], s.goal[0]))
         assert abs(cost - s.optimal_length) <= s.length_tolerance(), s
+
+
+def test_an_observed_face_is_not_cleared_a_cell_at_a_time():
+    """A cell next to one the lidar still sees as an obstacle stays observed when it is seen free
+    (hits land in the cell in front of a face about half the time and grazing beams clear it:
+    the face, and a gap it narrows, would flicker); an obstacle that went is cleared whole."""
+    planner = arena_planner()
+    local = GridMap(np.zeros((30, 30), dtype=np.int8), 0.05, (0.5, 1.75, 0.0))
+    local.data[5:25, 14:16] = 100
+    planner.merge_local(local)
+    face = planner.observed.copy()
+    assert face.sum() == 40
+    grazed = local.data.copy()
+    grazed[10, 15] = grazed[12:14, 14] = 0               # seen free, next to cells still lethal
+    planner.merge_local(GridMap(grazed, 0.05, (0.5, 1.75, 0.0)))
+    assert np.array_equal(planner.observed, face)
+    short = local.data.copy()
+    short[5:10] = 0                                     # the face's end seen free, 5 rows away
+    planner.merge_local(GridMap(short, 0.05, (0.5, 1.75, 0.0)))
+    assert planner.observed.sum() == 40 - 2 * 4        # all but the row next to the rest
+    local.data[:] = 0
+    planner.merge_local(local)
+    assert not planner.observed.any()

@@ -111,18 +111,16 @@ def test_pi_on_the_course_passes_the_wall_tips():
     assert run.collisions == 0
 
 
-def test_the_dither_in_front_of_a_cluster_ends_as_stalled_not_at_the_time_out():
-    """Generated world seed 32 (bench_generated's sweep; obstacle fraction 0.16), unsolved: the
-    robot enters a pocket above the reference route and each way out looks closed from near
-    (lidar hits narrow each gap by a cell) and open from afar, so the replans alternate.
-    Progress counted per path kept the goal alive to the 100 s time-out (83 replans); measured
-    along the route over all plans, it ends stall_timeout_s after the best length to go."""
+def test_the_robot_leaves_the_pocket_of_generated_world_32():
+    """Generated world seed 32 (bench_generated's sweep; obstacle fraction 0.16): the robot enters
+    a pocket above the reference route whose far gap is closed.  When the planner's observed
+    layer let grazing beams clear a face a cell at a time, the gap looked closed from near and
+    open from afar, the replans alternated, and the goal lived to the 100 s time-out (83
+    replans).  Kept faces make it commit to the way out below."""
     robot = load_robot('mecanum')
     case, _ = generate(*sweep(33)[32], robot.footprint)
-    nav = nav_params(robot, 'improved')
-    run = run_scenario(Scenario(robot, case.start, [case.goal], world=case.world, nav=nav,
+    run = run_scenario(Scenario(robot, case.start, [case.goal], world=case.world, nav=nav_params(robot, 'improved'),
                                 timeout_s=TIME_LIMIT_S, success_radius_m=SUCCESS_RADIUS_M, settle_after_s=0.0,
                                 params=ControllerParams(kp=(2.0, 2.0, 2.0)), stop_on_collision=True))
     assert run.collisions == 0
-    assert not run.reached and run.failure.startswith('stalled')
-    assert run.t[-1] < TIME_LIMIT_S - nav.horizon.stall_timeout_s
+    assert run.reached, run.failure

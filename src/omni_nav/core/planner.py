@@ -170,18 +170,26 @@ class GlobalPlanner:
         """Fold a local costmap (GridMap, OccupancyGrid values) into the observed layer.
 
         Its lethal cells (100) become observed obstacles; its other known
-        cells clear earlier observations, so obstacles that moved away go.
-        The costs are brought up to date at the next :meth:`plan`.
+        cells clear earlier observations, so obstacles that moved away go,
+        except the cells next to (8-neighbours of) a cell it still sees lethal:
+        a lidar hit lands in the free cell in front of a face about half the
+        time and beams grazing the face clear it, so a face cleared a cell at a
+        time would narrow a gap from near and reopen it from afar, and the
+        replans would alternate between two ways (generated world 32,
+        test_scenarios).  The costs are brought up to date at the next :meth:`plan`.
         """
         rows, cols = np.mgrid[0:local.height, 0:local.width]
         xs, ys = local.cell_to_world(cols.ravel(), rows.ravel())
+        lethal_2d = local.data >= cm.OCCUPANCY_LETHAL
+        near = ndimage.binary_dilation(lethal_2d, structure=np.ones((3, 3), dtype=bool)).ravel()
         values = local.data.ravel()
         col, row = self.grid.world_to_cell(xs, ys)
         ok = self.grid.in_bounds(col, row) & (values >= 0)
+        lethal = lethal_2d.ravel()[ok]
+        clear = ~near[ok]
         row, col = row[ok], col[ok]
-        lethal = values[ok] >= cm.OCCUPANCY_LETHAL
         before = self.observed[row, col]
-        self.observed[row, col] = False
+        self.observed[row[clear], col[clear]] = False
         self.observed[row[lethal], col[lethal]] = True
         self._stale |= not np.array_equal(before, self.observed[row, col])
 
