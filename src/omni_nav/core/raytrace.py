@@ -6,11 +6,34 @@ which is what Bresenham's error-bound recursion produces for integer end
 points.  All rays are returned as one padded (n_rays, max_len) table with a
 validity mask, so costs along every ray are one numpy gather.
 """
+import math
+
+import numba
 import numpy as np
 
 
-def _round_half_away(values):
-    return np.sign(values) * np.floor(np.abs(values) + 0.5)
+@numba.njit(cache=True)
+def _rounded(num, n):
+    """round(num / n), halves away from zero, from the float quotient (as the vectorised form)."""
+    v = num / n
+    if v >= 0:
+        return int(math.floor(v + 0.5))
+    return -int(math.floor(-v + 0.5))
+
+
+@numba.njit(cache=True)
+def _fill_rays(c0, r0, c1, r1, cols, rows, valid):
+    for k in range(c1.size):
+        dc, dr = c1[k] - c0, r1[k] - r0
+        n = max(abs(dc), abs(dr))
+        safe = max(n, 1)
+        for i in range(n + 1):
+            cols[k, i] = c0 + _rounded(dc * i, safe)
+            rows[k, i] = r0 + _rounded(dr * i, safe)
+            valid[k, i] = True
+        for i in range(n + 1, cols.shape[1]):      # padding, as the vectorised table: the line
+            cols[k, i] = c0 + _rounded(dc * i, safe)     # continued past its end, marked invalid
+            rows[k, i] = r0 + _rounded(dr * i, safe)
 
 
 def bresenham_rays(c0, r0, c1, r1):
@@ -18,19 +41,16 @@ def bresenham_rays(c0, r0, c1, r1):
 
     Returns (cols, rows, valid): int arrays of shape (n, m) and a bool mask;
     row i holds the cells of line i from its start to its end inclusive.
+    Compiled: the local costmap clears 1286 beams per scan with it.
     """
-    c1 = np.atleast_1d(np.asarray(c1, dtype=np.int64))
-    r1 = np.atleast_1d(np.asarray(r1, dtype=np.int64))
-    dc, dr = c1 - int(c0), r1 - int(r0)
-    n = np.maximum(np.abs(dc), np.abs(dr))
+    c1 = np.ascontiguousarray(np.atleast_1d(np.asarray(c1, dtype=np.int64)))
+    r1 = np.ascontiguousarray(np.atleast_1d(np.asarray(r1, dtype=np.int64)))
+    n = np.maximum(np.abs(c1 - int(c0)), np.abs(r1 - int(r0)))
     m = int(n.max()) + 1 if n.size else 1
-    i = np.arange(m)[None, :]
-    safe = np.maximum(n, 1)[:, None]
-    frac_c = dc[:, None] * i / safe
-    frac_r = dr[:, None] * i / safe
-    cols = int(c0) + _round_half_away(frac_c).astype(np.int64)
-    rows = int(r0) + _round_half_away(frac_r).astype(np.int64)
-    valid = i <= n[:, None]
+    cols = np.empty((c1.size, m), dtype=np.int64)
+    rows = np.empty((c1.size, m), dtype=np.int64)
+    valid = np.zeros((c1.size, m), dtype=bool)
+    _fill_rays(int(c0), int(r0), c1, r1, cols, rows, valid)
     return cols, rows, valid
 
 

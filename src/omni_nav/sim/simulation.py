@@ -11,7 +11,7 @@ from omni_nav.core.geometry import Pose2D
 from omni_nav.sim.faults import Faults
 from omni_nav.sim.lidar import Lidar, LidarSpec
 from omni_nav.sim.plant import BlackBoxPlant
-from omni_nav.sim.world import world_clearance, footprint_collides
+from omni_nav.sim.world import footprint_contact
 
 
 class Simulation:
@@ -46,12 +46,11 @@ class Simulation:
         """Update the collision state at the true pose; True on a new collision."""
         if self.world is None:
             return False
-        hit = footprint_collides(self.world, self.robot.footprint, self.pose)
+        hit, clearance = footprint_contact(self.world, self.robot.footprint, self.pose)
         new = hit and not self.in_collision
         self.in_collision = hit
         self.collisions += int(new)
-        self.min_clearance = min(self.min_clearance,
-                                 0.0 if hit else world_clearance(self.world, self.robot.footprint, self.pose))
+        self.min_clearance = min(self.min_clearance, clearance)
         return new
 
     def mocap(self, t):

@@ -6,6 +6,7 @@ collision check, never published on ``map`` - the situation of thesis
 section 6.3.  Everything is rasterised into one ``truth`` grid (cell
 centres inside a shape are occupied) at ``sim_resolution``.
 """
+import functools
 import math
 import os
 from dataclasses import dataclass, field
@@ -118,16 +119,36 @@ class World:
         return out
 
 
-def footprint_samples(footprint, pose, spacing):
-    """Points on and inside a footprint polygon placed at ``pose`` (world frame)."""
+@functools.lru_cache(maxsize=16)
+def _local_samples(footprint, spacing):
+    """(inner and boundary, boundary) sample points of a footprint in its own frame.
+
+    ``footprint``: a tuple of (x, y) vertices.  Computed once per footprint and spacing: the
+    collision check runs at the mocap rate (120 Hz) and the samples never change.
+    """
     pts = np.asarray(footprint, dtype=float)
     xmin, ymin = pts.min(axis=0)
     xmax, ymax = pts.max(axis=0)
     gx, gy = np.meshgrid(np.arange(xmin, xmax + 1e-9, spacing), np.arange(ymin, ymax + 1e-9, spacing))
     inner = _polygon_mask(gx, gy, [tuple(p) for p in pts])
-    local = np.concatenate([np.stack([gx[inner], gy[inner]], axis=1), _boundary(pts, spacing)])
+    boundary = _boundary(pts, spacing)
+    every = np.concatenate([np.stack([gx[inner], gy[inner]], axis=1), boundary])
+    every.flags.writeable = boundary.flags.writeable = False
+    return every, boundary
+
+
+def _placed(local, pose):
     c, s = math.cos(pose[2]), math.sin(pose[2])
-    return (pose[0] + c * local[:, 0] - s * local[:, 1], pose[1] + s * local[:, 0] + c * local[:, 1])
+    return pose[0] + c * local[:, 0] - s * local[:, 1], pose[1] + s * local[:, 0] + c * local[:, 1]
+
+
+def footprint_samples(footprint, pose, spacing):
+    """Points on and inside a footprint polygon placed at ``pose`` (world frame)."""
+    return _placed(_local_samples(_key(footprint), spacing)[0], pose)
+
+
+def _key(footprint):
+    return tuple((float(x), float(y)) for x, y in footprint)
 
 
 def _boundary(pts, spacing):
@@ -140,21 +161,23 @@ def _boundary(pts, spacing):
     return np.array(out)
 
 
+def footprint_contact(world, footprint, pose):
+    """(collides, clearance): whether a sample of the footprint at ``pose`` lies in an occupied
+    cell, and the smallest distance [m] from its boundary to an obstacle (0 when it collides)."""
+    every, boundary = _local_samples(_key(footprint), world.truth.resolution / 2.0)
+    if world.occupied_at(*_placed(every, pose)).any():
+        return True, 0.0
+    return False, float(world.clearance_at(*_placed(boundary, pose)).min())
+
+
 def footprint_collides(world, footprint, pose):
     """True if any sample of the footprint at ``pose`` is in an occupied cell."""
-    xs, ys = footprint_samples(footprint, pose, world.truth.resolution / 2.0)
-    return bool(world.occupied_at(xs, ys).any())
+    return footprint_contact(world, footprint, pose)[0]
 
 
 def world_clearance(world, footprint, pose):
     """Smallest distance [m] from the footprint boundary to an obstacle (0 if touching)."""
-    pts = _boundary(np.asarray(footprint, dtype=float), world.truth.resolution / 2.0)
-    c, s = math.cos(pose[2]), math.sin(pose[2])
-    xs = pose[0] + c * pts[:, 0] - s * pts[:, 1]
-    ys = pose[1] + s * pts[:, 0] + c * pts[:, 1]
-    if world.occupied_at(xs, ys).any() or footprint_collides(world, footprint, pose):
-        return 0.0
-    return float(world.clearance_at(xs, ys).min())
+    return footprint_contact(world, footprint, pose)[1]
 
 
 def load_world(path, sim_resolution=None):
