@@ -4,7 +4,9 @@ import math
 import numpy as np
 import pytest
 
-from omni_nav.core.footprint import ConfigurationSpace, cspace_clearance, footprint_values
+from scipy import ndimage
+
+from omni_nav.core.footprint import ConfigurationSpace, cspace_clearance, dilate, footprint_kernel, footprint_values
 from omni_nav.core.geometry import Pose2D
 from omni_nav.core.grid_map import GridMap
 from omni_nav.core.planner import GlobalPlanner, PlannerParams, PlanningError
@@ -20,6 +22,25 @@ def grid_with(cells, size=80, res=0.05):
     for rows, cols in cells:
         data[rows, cols] = 100
     return GridMap(data, res, (0.0, 0.0, 0.0))
+
+
+@pytest.mark.parametrize('theta', np.linspace(-math.pi, math.pi, 13))
+def test_the_compiled_dilation_is_scipys_binary_dilation(theta):
+    """The configuration space stamped in row spans equals scipy's dilation, up to the grid's
+    edges, for random obstacle cells and the padded footprint at each heading."""
+    rng = np.random.default_rng(int(theta * 100) % 2 ** 32)
+    mask = rng.random((70, 90)) < 0.03
+    mask[0, :5] = mask[-1, -4:] = True                        # stamps cut by every edge
+    for padding in (0.0, 0.05, 0.1):
+        kernel = footprint_kernel(RECT, theta, 0.05, padding)
+        np.testing.assert_array_equal(dilate(mask, kernel), ndimage.binary_dilation(mask, structure=kernel))
+
+
+def test_a_kernel_with_a_hole_in_a_row_is_refused():
+    kernel = np.ones((3, 3), dtype=bool)
+    kernel[1, 1] = False
+    with pytest.raises(ValueError, match='convex'):
+        dilate(np.ones((5, 5), dtype=bool), kernel)
 
 
 def test_cache_reuses_the_values_for_the_same_costmap_and_heading():

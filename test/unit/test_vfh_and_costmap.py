@@ -8,7 +8,7 @@ from skimage.draw import line as sk_line
 from omni_nav.core import costmap as cm
 from omni_nav.core.grid_map import GridMap
 from omni_nav.core.local_costmap import LocalCostmap, LocalCostmapParams
-from omni_nav.core.raytrace import bresenham_line, bresenham_rays
+from omni_nav.core.raytrace import bresenham_line, bresenham_rays, clear_rays
 from omni_nav.core.footprint import footprint_kernel
 from omni_nav.core.vfh import CLEAR, DETOUR, STUCK, VfhFilter, VfhParams, line_costs, line_costs_loop, scan_order
 
@@ -30,6 +30,25 @@ def test_random_lines_match_scikit_image():
     for i in range(300):
         rr, cc = sk_line(0, 0, int(r1[i]), int(c1[i]))
         assert list(zip(cols[i][valid[i]], rows[i][valid[i]])) == list(zip(cc, rr))
+
+
+def test_raytrace_clearing_frees_the_line_cells_but_a_hit_beams_end():
+    """clear_rays (the local costmap's compiled clearing) frees exactly the in-grid cells of the
+    Bresenham table, less the end cell of each beam that hit; beams leave the grid too."""
+    rng = np.random.default_rng(9)
+    c1, r1 = rng.integers(-20, 70, 400), rng.integers(-20, 70, 400)
+    hit = rng.random(400) < 0.5
+    obstacle, known = np.ones((50, 60), dtype=bool), np.zeros((50, 60), dtype=bool)
+    clear_rays(obstacle, known, 25, 20, c1, r1, hit)
+    want = np.zeros((50, 60), dtype=bool)
+    cols, rows, valid = bresenham_rays(25, 20, c1, r1)
+    ends = valid.sum(axis=1) - 1
+    valid[np.nonzero(hit)[0], ends[hit]] = False
+    valid &= (cols >= 0) & (cols < 60) & (rows >= 0) & (rows < 50)
+    want[rows[valid], cols[valid]] = True
+    np.testing.assert_array_equal(known, want)
+    np.testing.assert_array_equal(obstacle, ~want)
+    assert 0 < want.sum() < want.size
 
 
 def test_index_formula_6_1_matches_occupancy_grid_layout():

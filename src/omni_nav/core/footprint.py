@@ -8,8 +8,8 @@ spatial horizon's line-of-sight check and the footprint-aware planner.
 """
 import math
 
+import numba
 import numpy as np
-from scipy import ndimage
 
 from omni_nav.core.costmap import OCCUPANCY_LETHAL
 
@@ -43,9 +43,38 @@ def footprint_values(values, resolution, footprint, theta, padding, lethal=OCCUP
     if not footprint:
         return values
     kernel = footprint_kernel(footprint, theta, resolution, padding)
-    blocked = ndimage.binary_dilation(values >= lethal, structure=kernel)
+    blocked = dilate(values >= lethal, kernel)
     out = values.copy()
     out[blocked] = OCCUPANCY_LETHAL
+    return out
+
+
+def dilate(mask, kernel):
+    """``mask`` dilated by a centred, row-convex boolean ``kernel`` (scipy's binary_dilation with
+    that structure: each True cell stamps the kernel, cells outside the grid count as False),
+    stamped in row spans by a compiled loop."""
+    n_r, n_c = kernel.shape[0] // 2, kernel.shape[1] // 2
+    rows = np.nonzero(kernel.any(axis=1))[0]
+    lo = np.array([np.argmax(kernel[r]) for r in rows], dtype=np.int64)
+    hi = np.array([kernel.shape[1] - 1 - np.argmax(kernel[r, ::-1]) for r in rows], dtype=np.int64)
+    if int(kernel.sum()) != int(np.sum(hi - lo + 1)):
+        raise ValueError('the footprint kernel must be convex along its rows')
+    return _stamp(np.ascontiguousarray(mask), rows - n_r, lo - n_c, hi - n_c)
+
+
+@numba.njit(cache=True)
+def _stamp(mask, d_row, lo, hi):
+    rows, cols = mask.shape
+    out = np.zeros_like(mask)
+    for r in range(rows):
+        for c in range(cols):
+            if not mask[r, c]:
+                continue
+            for j in range(d_row.size):
+                rr = r + d_row[j]
+                if 0 <= rr < rows:
+                    for cc in range(max(c + lo[j], 0), min(c + hi[j], cols - 1) + 1):
+                        out[rr, cc] = True
     return out
 
 

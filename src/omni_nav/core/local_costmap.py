@@ -19,7 +19,7 @@ import numpy as np
 
 from omni_nav.core import costmap as cm
 from omni_nav.core.grid_map import GridMap, cell_index
-from omni_nav.core.raytrace import bresenham_rays
+from omni_nav.core.raytrace import clear_rays
 
 
 @dataclass(frozen=True)
@@ -121,13 +121,7 @@ class LocalCostmap:
         c1, r1 = cell_index(ends_x, self.origin[0], res), cell_index(ends_y, self.origin[1], res)
         rays = clear_len > 0
         if rays.any():
-            cols, rows, valid = bresenham_rays(c0, r0, c1[rays], r1[rays])
-            # Leave the end cell of a beam that hit something for the marking step.
-            ends = valid.sum(axis=1) - 1
-            valid[np.nonzero(hit[rays])[0], ends[hit[rays]]] = False
-            valid &= (cols >= 0) & (cols < self.cols) & (rows >= 0) & (rows < self.rows)
-            self.obstacle[rows[valid], cols[valid]] = False
-            self.known[rows[valid], cols[valid]] = True
+            clear_rays(self.obstacle, self.known, c0, r0, c1[rays], r1[rays], hit[rays])
         hc, hr = c1[hit], r1[hit]
         inside = (hc >= 0) & (hc < self.cols) & (hr >= 0) & (hr < self.rows)
         self.obstacle[hr[inside], hc[inside]] = True

@@ -54,6 +54,24 @@ def bresenham_rays(c0, r0, c1, r1):
     return cols, rows, valid
 
 
+@numba.njit(cache=True)
+def clear_rays(obstacle, known, c0, r0, c1, r1, hit):
+    """Raytrace clearing of the local costmap: every cell of the line from (c0, r0) to each
+    (c1[k], r1[k]) inside the grid becomes known and free, except the end cell of a beam that
+    ``hit`` something (left for the marking step).  The cells of :func:`bresenham_rays`."""
+    rows, cols = obstacle.shape
+    for k in range(c1.size):
+        dc, dr = c1[k] - c0, r1[k] - r0
+        n = max(abs(dc), abs(dr))
+        safe = max(n, 1)
+        for i in range(n if hit[k] else n + 1):
+            c = c0 + _rounded(dc * i, safe)
+            r = r0 + _rounded(dr * i, safe)
+            if 0 <= c < cols and 0 <= r < rows:
+                obstacle[r, c] = False
+                known[r, c] = True
+
+
 def bresenham_line(c0, r0, c1, r1):
     """One line as a list of (col, row), in integer arithmetic (the scalar reference)."""
     dc, dr = c1 - c0, r1 - r0

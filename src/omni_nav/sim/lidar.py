@@ -1,14 +1,14 @@
 """2-D lidar ray casting on a world's truth grid (YDLIDAR G4 by default).
 
-All beams are cast at once with numpy: sample points every ``step`` along
-each beam, look the cells up, and take the first occupied sample.  The ray
-table (unit vectors times sample distances) is precomputed once.  Ranges
+Each beam is marched in a compiled loop: sample points every ``step``
+along it, look the cells up, and stop at the first occupied sample.  Ranges
 follow REP 117: +inf for no return within range_max, -inf for a return
 closer than range_min.
 """
 import math
 from dataclasses import dataclass
 
+import numba
 import numpy as np
 
 
@@ -35,8 +35,6 @@ class LidarSpec:
 class Lidar:
     """Casts a scan on a :class:`World` from a laser pose in the map frame."""
 
-    CHUNK = 24     # samples marched per round
-
     def __init__(self, world, spec=LidarSpec(), rng=None):
         self.world = world
         self.spec = spec
@@ -61,26 +59,28 @@ class Lidar:
         truth = self.world.truth
         inv = 1.0 / truth.resolution
         ox, oy = (x - truth.origin[0]) * inv, (y - truth.origin[1]) * inv
-        ranges = np.full(self.spec.beams, np.inf)
-        active = np.arange(self.spec.beams)
-        # Beams are marched in chunks of samples; a beam leaves once it hit.
-        for start in range(0, self.distances.size, self.CHUNK):
-            dist = self.distances[start:start + self.CHUNK] * inv
-            # Padded grid: a beam leaving the map first meets the occupied border,
-            # so flat indices past it (clipped) never decide a range.
-            cols = (ox + 1.0 + np.outer(dir_x[active], dist)).astype(np.int32)
-            rows = (oy + 1.0 + np.outer(dir_y[active], dist)).astype(np.int32)
-            flat = rows * self.padded_width + cols
-            np.clip(flat, 0, self.occupied_flat.size - 1, out=flat)
-            hits = self.occupied_flat[flat]
-            hit = hits.any(axis=1)
-            first = hits[hit].argmax(axis=1)
-            ranges[active[hit]] = self.distances[start + first] - self.step / 2.0
-            active = active[~hit]
-            if active.size == 0:
-                break
+        ranges = _march(ox, oy, dir_x, dir_y, self.distances * inv, self.distances - self.step / 2.0,
+                        self.occupied_flat, self.padded_width)
         if self.spec.noise_std > 0:
             ranges = ranges + self.rng.normal(0.0, self.spec.noise_std, ranges.shape)
         ranges[ranges > self.spec.range_max] = np.inf
         ranges[ranges < self.spec.range_min] = -np.inf
         return ranges
+
+
+@numba.njit(cache=True)
+def _march(ox, oy, dir_x, dir_y, cells, ranges_at, occupied_flat, width):
+    """Range of each beam: ``ranges_at`` of its first sample (``cells`` along it, in cells) that
+    falls in an occupied cell of the padded grid; inf without one.  The padded border is
+    occupied, so a beam leaving the map stops there (indices clipped to the grid)."""
+    out = np.full(dir_x.size, np.inf)
+    last = occupied_flat.size - 1
+    for b in range(dir_x.size):
+        for k in range(cells.size):
+            col = np.int32((ox + 1.0) + dir_x[b] * cells[k])
+            row = np.int32((oy + 1.0) + dir_y[b] * cells[k])
+            flat = min(max(row * width + col, 0), last)
+            if occupied_flat[flat]:
+                out[b] = ranges_at[k]
+                break
+    return out
