@@ -143,6 +143,25 @@ def controller_and_runner():
     return update, wall, sim
 
 
+def runner_on_barn():
+    """CPU seconds of the headless runner on every 8th shared BARN world (improved stack, lidar,
+    costmap, VFH, horizon, controller, plant; one core), or None without the shared data."""
+    sys.path.insert(0, os.path.dirname(__file__))
+    from bench_barn import run_one
+    from omni_nav.sim.barn import barn_indices
+    barn = os.path.join(shared_dir(), 'benchmarks', 'barn')
+    if not os.path.isdir(barn):
+        return None
+    indices = barn_indices(barn)[::8]
+    run_one((indices[0], 'improved'))             # compiled kernels loaded
+    simulated = cpu = 0.0
+    for index in indices:
+        start = time.process_time()
+        simulated += run_one((index, 'improved'))['sim']
+        cpu += time.process_time() - start
+    return len(indices), simulated, cpu
+
+
 def main():
     full = '--full' in sys.argv
     print(header('Compute cost'))
@@ -180,6 +199,13 @@ def main():
     print('| one position-controller update | %.1f us | < 50 us |' % (ctrl * 1e6))
     print('| headless runner, thesis step (%.1f s simulated) | %.3f s = %.0fx real time | >= 50x |'
           % (sim, wall, sim / wall))
+    barn = runner_on_barn()
+    if barn is None:
+        print('| headless runner on BARN | not run: no ../shared/benchmarks/barn | >= 20x |')
+    else:
+        print('| headless runner on BARN, %d worlds (every 8th; the whole improved stack), CPU time, one core | '
+              '%.1f s simulated in %.1f s = %.1fx real time | >= 20x (issue 16) |' % (barn[0], barn[1], barn[2],
+                                                                                     barn[1] / barn[2]))
 
 
 if __name__ == '__main__':

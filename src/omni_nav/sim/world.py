@@ -11,6 +11,7 @@ import math
 import os
 from dataclasses import dataclass, field
 
+import numba
 import numpy as np
 from scipy import ndimage
 
@@ -163,11 +164,32 @@ def _boundary(pts, spacing):
 
 def footprint_contact(world, footprint, pose):
     """(collides, clearance): whether a sample of the footprint at ``pose`` lies in an occupied
-    cell, and the smallest distance [m] from its boundary to an obstacle (0 when it collides)."""
+    cell (outside the grid counts as occupied), and the smallest distance [m] from its boundary
+    to an obstacle (0 when it collides).  Compiled: it runs at the mocap rate."""
     every, boundary = _local_samples(_key(footprint), world.truth.resolution / 2.0)
-    if world.occupied_at(*_placed(every, pose)).any():
-        return True, 0.0
-    return False, float(world.clearance_at(*_placed(boundary, pose)).min())
+    truth = world.truth
+    clearance = _contact(every, boundary, float(pose[0]), float(pose[1]), math.cos(pose[2]), math.sin(pose[2]),
+                         float(truth.origin[0]), float(truth.origin[1]), float(truth.resolution),
+                         world.occupied, world.clearance_field)
+    return clearance < 0.0, max(clearance, 0.0)
+
+
+@numba.njit(cache=True)
+def _contact(every, boundary, x, y, c, s, ox, oy, res, occupied, clearance_field):
+    """-1 when a sample of ``every`` placed at (x, y, c = cos, s = sin) is in an occupied cell,
+    else the least clearance at the ``boundary`` samples (the cells of GridMap.world_to_cell)."""
+    rows, cols = occupied.shape
+    for k in range(every.shape[0]):
+        col = int(math.floor(((x + c * every[k, 0]) - s * every[k, 1] - ox) / res))
+        row = int(math.floor(((y + s * every[k, 0]) + c * every[k, 1] - oy) / res))
+        if not (0 <= col < cols and 0 <= row < rows) or occupied[row, col]:
+            return -1.0
+    least = np.inf
+    for k in range(boundary.shape[0]):
+        col = int(math.floor(((x + c * boundary[k, 0]) - s * boundary[k, 1] - ox) / res))
+        row = int(math.floor(((y + s * boundary[k, 0]) + c * boundary[k, 1] - oy) / res))
+        least = min(least, clearance_field[row, col])
+    return least
 
 
 def footprint_collides(world, footprint, pose):
