@@ -203,9 +203,10 @@ def main():
     if barn is None:
         print('| headless runner on BARN | not run: no ../shared/benchmarks/barn | >= 20x |')
     else:
+        worlds, simulated, cpu = barn
         print('| headless runner on BARN, %d worlds (every 8th; the whole improved stack), CPU time, one core | '
-              '%.1f s simulated in %.1f s = %.1fx real time | >= 20x (issue 16) |' % (barn[0], barn[1], barn[2],
-                                                                                     barn[1] / barn[2]))
+              '%.1f s simulated in %.1f s = %.1fx real time | >= 20x (issue 16) |'
+              % (worlds, simulated, cpu, simulated / cpu))
 
 
 if __name__ == '__main__':
