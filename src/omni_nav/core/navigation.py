@@ -358,7 +358,9 @@ class NavigationStack:
             return None
         self.last = self.obstacles.step(pose, step.subgoal, self.grid, grid_age)
         self.stuck_events += self.last.status == STUCK
-        self.controller.set_speed_limit(self.last.speed_limit_m_s)
+        bend_limit, reference = self.subgoals.horizon.speed_profile(pose)
+        self.controller.set_speed_limit(min(self.last.speed_limit_m_s, bend_limit))
+        self.controller.set_reference_speed(reference)
         if step.replan is not None:
             plan = self._plan(pose)
             if plan is None:

@@ -55,6 +55,7 @@ class ControllerParams:
     switch_distance_m: float = 0.3         # differential -> omni distance [m]
     stop_time_s: float = 0.2               # coasting time constant of the plant (Table 4.3 tau); 0 = thesis
     pose_timeout_s: float = 0.05           # the host commands zero once the newest pose is older [s]
+    feedforward_gain: float = 0.0          # x the path's reference speed towards the set-point; 0 = thesis
 
     def validate(self):
         """Return self, or raise ValueError naming the first bad value."""
@@ -69,7 +70,8 @@ class ControllerParams:
             value = getattr(self, name)
             if not (math.isfinite(value) and value > 0):
                 raise ValueError('%s must be a positive number, got %r' % (name, value))
-        for name in ('error_saturation_m', 'switch_distance_m', 'integral_zone_m', 'stop_time_s'):
+        for name in ('error_saturation_m', 'switch_distance_m', 'integral_zone_m', 'stop_time_s',
+                     'feedforward_gain'):
             value = getattr(self, name)
             if not (math.isfinite(value) and value >= 0):
                 raise ValueError('%s must be >= 0, got %r' % (name, value))
@@ -165,6 +167,7 @@ class PositionController:
         self.index = 0
         self.status = IDLE
         self.speed_limit = math.inf
+        self.reference_speed = 0.0
         self.coast = np.zeros(3)       # world velocity estimate: the command through the plant's lag
         self.settling = False          # inside the last waypoint's tolerance, not yet at rest
 
@@ -173,6 +176,14 @@ class PositionController:
         if not limit > 0:
             raise ValueError('speed limit must be > 0, got %r' % (limit,))
         self.speed_limit = float(limit)
+
+    def set_reference_speed(self, speed):
+        """The path's reference speed [m/s] (core.speed_profile), fed forward towards the set-point
+        with ``feedforward_gain`` (measured against the path tangent 0.2 m ahead: that cut bends
+        more, bench/RESULTS.md)."""
+        if not speed >= 0:
+            raise ValueError('reference speed must be >= 0, got %r' % (speed,))
+        self.reference_speed = float(speed)
 
     def set_params(self, params):
         """Swap in validated parameters (dynamic_reconfigure); keeps state."""
@@ -265,9 +276,11 @@ class PositionController:
             self.pids[1].reset_integral()
         raw = [self.pids[0].compute(sx, dt, integrate), self.pids[1].compute(sy, dt, integrate),
                self.pids[2].compute(heading_error, dt)]
-        vx, vy = saturate_linear(raw[0], raw[1], min(p.max_linear_m_s, self.speed_limit), p.saturation_mode)
+        ff = self._feedforward(ex, ey, differential)
+        limit = min(p.max_linear_m_s, self.speed_limit)
+        vx, vy = saturate_linear(raw[0] + ff[0], raw[1] + ff[1], limit, p.saturation_mode)
         wz = max(-p.max_angular_rad_s, min(p.max_angular_rad_s, raw[2]))
-        for pid, applied in zip(self.pids, (vx, vy, wz)):
+        for pid, applied in zip(self.pids, (vx - ff[0], vy - ff[1], wz)):
             pid.track(applied)
         cmd_body = world_to_body((vx, vy, wz), pose.theta)
         if differential:
@@ -276,6 +289,23 @@ class PositionController:
         if p.stop_time_s > 0:
             self.coast += (out.cmd_world - self.coast) * min(1.0, dt / p.stop_time_s)
         return out
+
+    def _feedforward(self, ex, ey, differential):
+        """Velocity fed forward towards the set-point: the PIDs correct the error, the feedforward
+        carries the motion (none while settling on the goal or driving differentially).
+
+        With the P term it never asks more than distance / ``stop_time_s`` towards the set-point:
+        the plant lags the command by that time constant, so a faster robot would coast past
+        the set-point (past the goal, where the path ends).
+        """
+        p = self.params
+        distance = math.hypot(ex, ey)
+        speed = p.feedforward_gain * self.reference_speed
+        if p.stop_time_s > 0:
+            speed = min(speed, distance * (1.0 / p.stop_time_s - max(p.kp[0], p.kp[1])))
+        if speed <= 0 or self.settling or differential or distance < 1e-9:
+            return 0.0, 0.0
+        return speed * ex / distance, speed * ey / distance
 
     def _comes_to_rest_inside(self, ex, ey, etheta):
         """Whether the robot, commanded zero now, coasts to rest inside the tolerances."""

@@ -31,8 +31,10 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from omni_nav.core.geometry import Pose2D, angle_diff
+from omni_nav.core.speed_profile import menger_curvature, speed_profile
 
 TIME_EPS = 1e-6          # [s]
+CURVATURE_SPAN_M = 0.2   # path points this far apart either side measure a bend
 CONTINUOUS = 'continuous'
 STEPWISE = 'stepwise'
 ORIENTATIONS = ('goal', 'tangent')
@@ -58,6 +60,8 @@ class HorizonParams:
     stall_timeout_s: float = 20.0         # no progress towards the goal for this long, over all plans: abort
     max_chord_error_m: float = 0.0        # > 0: shrink L on bends until the chord is this close; 0 = thesis
     min_lookahead_m: float = 0.25         # ... but not below this [m]
+    lateral_accel_m_s2: float = 0.0       # > 0: speed limit for the bends ahead, sqrt(a / curvature); 0 = none
+    decel_m_s2: float = 1.0               # braking of the speed profile (bends ahead, the goal) [m/s^2]
 
     def validate(self):
         if not (math.isfinite(self.lookahead_m) and self.lookahead_m > 0):
@@ -77,6 +81,10 @@ class HorizonParams:
             raise ValueError('max_replan_failures must be >= 1')
         if not (math.isfinite(self.max_chord_error_m) and self.max_chord_error_m >= 0):
             raise ValueError('max_chord_error_m must be >= 0 (0 = a fixed look-ahead)')
+        if not (math.isfinite(self.lateral_accel_m_s2) and self.lateral_accel_m_s2 >= 0):
+            raise ValueError('lateral_accel_m_s2 must be >= 0 (0 = no bend speed limit)')
+        if not (math.isfinite(self.decel_m_s2) and self.decel_m_s2 > 0):
+            raise ValueError('decel_m_s2 must be > 0')
         if not 0 < self.min_lookahead_m <= self.lookahead_m:
             raise ValueError('min_lookahead_m must be in (0, lookahead_m]')
         if self.mode == STEPWISE and self.subgoal_reached_m >= self.lookahead_m:
@@ -151,6 +159,8 @@ class SpatialHorizon:
         self.goal = Pose2D(*goal)
         steps = np.hypot(*np.diff(self.points, axis=0).T) if len(self.points) > 1 else np.ones(1)
         self.spacing = max(float(np.median(steps)), 1e-3)
+        self.curvature = menger_curvature(self.points, CURVATURE_SPAN_M) \
+            if self.params.lateral_accel_m_s2 > 0 else None
         self.progress_index = 0
         self.subgoal = None
         self.path_time = now
@@ -231,6 +241,12 @@ class SpatialHorizon:
             if line_of_sight.clear(pos, self.points[i]):
                 return self.points[i, 0], self.points[i, 1], i
         return fallback[0], fallback[1], j
+
+    def speed_profile(self, pose):
+        """(bend speed limit, reference speed) [m/s] from the progress point on (core.speed_profile)."""
+        p = self.params
+        return speed_profile(self.points, self.curvature, self.progress_index, pose[:2],
+                             p.lateral_accel_m_s2, p.decel_m_s2)
 
     def deviation(self, pose):
         """Distance [m] from the robot to the nearest point of the path."""

@@ -1,0 +1,96 @@
+"""The speed profile (bends ahead, the goal) and the feedforward that carries it (issue 17)."""
+import math
+
+import numpy as np
+import pytest
+
+from omni_nav.core.position_controller import ControllerParams, PositionController
+from omni_nav.core.spatial_horizon import HorizonParams, SpatialHorizon
+from omni_nav.core.speed_profile import menger_curvature, speed_profile
+
+
+def straight_then_arc(radius=0.5, straight=2.0, step=0.02):
+    """A straight run along +x, then a quarter circle of ``radius`` to the left."""
+    xs = np.arange(0.0, straight, step)
+    line = np.column_stack([xs, np.zeros_like(xs)])
+    phi = np.arange(0.0, math.pi / 2, step / radius)
+    arc = np.column_stack([straight + radius * np.sin(phi), radius - radius * np.cos(phi)])
+    return np.vstack([line, arc])
+
+
+def test_menger_curvature_is_one_over_the_radius_and_zero_on_the_straight():
+    pts = straight_then_arc(radius=0.5)
+    kappa = menger_curvature(pts, 0.2)
+    on_arc = (pts[:, 0] > 2.25) & (pts[:, 1] < 0.25)          # well inside the arc
+    assert np.allclose(kappa[on_arc], 2.0, rtol=0.02)
+    assert np.all(kappa[(pts[:, 0] > 0.2) & (pts[:, 0] < 1.7)] < 1e-9)
+
+
+def test_the_bend_limit_brakes_ahead_of_the_bend_and_the_reference_for_the_goal():
+    pts = straight_then_arc(radius=0.5)
+    kappa = menger_curvature(pts, 0.2)
+    a_lat, decel = 1.0, 1.0
+    in_bend = math.sqrt(a_lat * 0.5)                            # sqrt(a R) = 0.71 m/s
+    far, _ = speed_profile(pts, kappa, 0, (0.0, 0.0), a_lat, decel)
+    near, _ = speed_profile(pts, kappa, 80, tuple(pts[80]), a_lat, decel)      # 0.4 m before the arc
+    inside, reference = speed_profile(pts, kappa, 110, tuple(pts[110]), a_lat, decel)
+    # The Menger circle (points 0.2 m either side) sees the bend from 0.2 m before the arc and
+    # full only 0.2 m into it: the binding point lies within 0.2 m of the arc's start.
+
+    def bounds(s_arc):
+        return math.sqrt(in_bend ** 2 + 2 * decel * (s_arc - 0.2)), math.sqrt(in_bend ** 2 + 2 * decel * (s_arc + 0.2))
+    assert bounds(2.0)[0] <= far <= bounds(2.0)[1]
+    assert bounds(0.4)[0] <= near <= bounds(0.4)[1]
+    assert near < far
+    assert inside == pytest.approx(in_bend, rel=0.03)
+    left = 0.5 * math.pi / 2 - 0.2                             # arc length to the goal
+    assert reference == pytest.approx(min(in_bend, math.sqrt(2 * decel * left)), rel=0.05)
+    assert speed_profile(pts, None, 0, (0.0, 0.0), a_lat, decel)[0] == math.inf
+
+
+def test_the_horizon_gives_no_bend_limit_unless_asked():
+    pts = straight_then_arc()
+    poses = [(x, y, 0.0) for x, y in pts]
+    off, on = SpatialHorizon(HorizonParams()), SpatialHorizon(HorizonParams(lateral_accel_m_s2=1.0))
+    for h in (off, on):
+        h.set_path(poses, poses[-1], 0.0)
+        h.update((0.0, 0.0, 0.0), 0.0)
+    assert off.speed_profile((0.0, 0.0))[0] == math.inf
+    want = speed_profile(on.points, menger_curvature(on.points, 0.2), 0, (0.0, 0.0), 1.0, 1.0)[0]
+    assert on.speed_profile((0.0, 0.0))[0] == want < 2.3
+
+
+def test_feedforward_adds_the_reference_speed_towards_the_set_point():
+    ctrl = PositionController(ControllerParams(kp=(0.5,) * 3, feedforward_gain=1.0, stop_time_s=0.2))
+    ctrl.set_goal((0.3, 0.4, 0.0))                              # 0.5 m away
+    ctrl.set_reference_speed(0.8)
+    out = ctrl.update((0.0, 0.0, 0.0), 0.01)
+    assert np.allclose(out.cmd_world[:2], (0.5 * 0.3 + 0.8 * 0.6, 0.5 * 0.4 + 0.8 * 0.8))
+    without = PositionController(ControllerParams(kp=(0.5,) * 3, stop_time_s=0.2))
+    without.set_goal((0.3, 0.4, 0.0))
+    without.set_reference_speed(0.8)
+    assert np.allclose(without.update((0.0, 0.0, 0.0), 0.01).cmd_world[:2], (0.15, 0.2))
+
+
+def test_feedforward_never_asks_more_than_distance_over_the_stop_time():
+    """Near the set-point the plant's lag would carry the robot past it."""
+    ctrl = PositionController(ControllerParams(kp=(0.5,) * 3, feedforward_gain=1.0, stop_time_s=0.2))
+    ctrl.set_goal((0.1, 0.0, 0.0))
+    ctrl.set_reference_speed(1.0)
+    out = ctrl.update((0.0, 0.0, 0.0), 0.01)
+    assert out.cmd_world[0] == pytest.approx(0.1 / 0.2)
+    assert out.cmd_world[1] == pytest.approx(0.0)
+
+
+@pytest.mark.parametrize('changes', [dict(lateral_accel_m_s2=-1.0), dict(decel_m_s2=0.0),
+                                     dict(lateral_accel_m_s2=math.nan)])
+def test_bad_speed_profile_parameters_are_refused(changes):
+    with pytest.raises(ValueError):
+        HorizonParams(**changes).validate()
+
+
+def test_a_negative_feedforward_gain_or_reference_speed_is_refused():
+    with pytest.raises(ValueError):
+        ControllerParams(feedforward_gain=-0.1).validate()
+    with pytest.raises(ValueError):
+        PositionController().set_reference_speed(-1.0)
