@@ -9,6 +9,8 @@
     <param name="clicked_point_waypoints" value="$(arg waypoint_clicks)"/>
     <remap from="pose" to="$(arg pose_topic)"/>
     <remap from="speed_limit" to="vfh/speed_limit"/>
+    <remap from="bend_speed_limit" to="spatial_horizon/bend_speed_limit"/>
+    <remap from="reference_speed" to="spatial_horizon/reference_speed"/>
     <param if="$(eval kp != '')" name="kp_x" value="$(arg kp)"/>
     <param if="$(eval kp != '')" name="kp_y" value="$(arg kp)"/>
     <param if="$(eval kp != '')" name="kp_theta" value="$(arg kp)"/>

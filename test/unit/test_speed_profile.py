@@ -66,7 +66,7 @@ def test_feedforward_adds_the_reference_speed_towards_the_set_point():
     ctrl.set_reference_speed(0.8)
     out = ctrl.update((0.0, 0.0, 0.0), 0.01)
     assert np.allclose(out.cmd_world[:2], (0.5 * 0.3 + 0.8 * 0.6, 0.5 * 0.4 + 0.8 * 0.8))
-    without = PositionController(ControllerParams(kp=(0.5,) * 3, stop_time_s=0.2))
+    without = PositionController(ControllerParams(kp=(0.5,) * 3, stop_time_s=0.2, feedforward_gain=0.0))
     without.set_goal((0.3, 0.4, 0.0))
     without.set_reference_speed(0.8)
     assert np.allclose(without.update((0.0, 0.0, 0.0), 0.01).cmd_world[:2], (0.15, 0.2))

@@ -148,7 +148,9 @@ class LocalPlanner:
         self.stalled = self.stalled or step.stalled
         obstacle = self.obstacles.step(pose, step.subgoal, grid, 0.0)
         self.status = obstacle.status
-        self.controller.set_speed_limit(obstacle.speed_limit_m_s)
+        bend_limit, reference = self.subgoals.horizon.speed_profile(pose)
+        self.controller.set_speed_limit(min(obstacle.speed_limit_m_s, bend_limit))
+        self.controller.set_reference_speed(reference)
         self.controller.set_goal(obstacle.setpoint)
         self.failing = ('stalled' if self.stalled else STUCK if obstacle.status == STUCK
                         else step.replan or '')

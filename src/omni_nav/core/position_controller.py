@@ -55,7 +55,7 @@ class ControllerParams:
     switch_distance_m: float = 0.3         # differential -> omni distance [m]
     stop_time_s: float = 0.2               # coasting time constant of the plant (Table 4.3 tau); 0 = thesis
     pose_timeout_s: float = 0.05           # the host commands zero once the newest pose is older [s]
-    feedforward_gain: float = 0.0          # x the path's reference speed towards the set-point; 0 = thesis
+    feedforward_gain: float = 1.0          # x the path's reference speed (the horizon's) towards the set-point
 
     def validate(self):
         """Return self, or raise ValueError naming the first bad value."""
@@ -101,7 +101,7 @@ class ControllerParams:
 AXES = ('x', 'y', 'theta')
 SCALAR_KEYS = ('n_filter', 'integral_zone_m', 'max_linear_m_s', 'max_angular_rad_s', 'error_saturation_m',
                'saturation_mode', 'xy_tolerance_m', 'yaw_tolerance_rad', 'navigation_mode',
-               'switch_distance_m', 'stop_time_s')
+               'switch_distance_m', 'stop_time_s', 'feedforward_gain')
 
 
 def params_from_config(config, base=None):

@@ -62,6 +62,8 @@ class HorizonParams:
     min_lookahead_m: float = 0.25         # ... but not below this [m]
     lateral_accel_m_s2: float = 0.0       # > 0: speed limit for the bends ahead, sqrt(a / curvature); 0 = none
     decel_m_s2: float = 1.0               # braking of the speed profile (bends ahead, the goal) [m/s^2]
+    goal_handover_m: float = 0.2          # the reference speed is 0 this far before the goal [m]
+    feedforward: bool = False             # give the controller the reference speed to feed forward
 
     def validate(self):
         if not (math.isfinite(self.lookahead_m) and self.lookahead_m > 0):
@@ -85,6 +87,8 @@ class HorizonParams:
             raise ValueError('lateral_accel_m_s2 must be >= 0 (0 = no bend speed limit)')
         if not (math.isfinite(self.decel_m_s2) and self.decel_m_s2 > 0):
             raise ValueError('decel_m_s2 must be > 0')
+        if not (math.isfinite(self.goal_handover_m) and self.goal_handover_m >= 0):
+            raise ValueError('goal_handover_m must be >= 0')
         if not 0 < self.min_lookahead_m <= self.lookahead_m:
             raise ValueError('min_lookahead_m must be in (0, lookahead_m]')
         if self.mode == STEPWISE and self.subgoal_reached_m >= self.lookahead_m:
@@ -243,10 +247,12 @@ class SpatialHorizon:
         return fallback[0], fallback[1], j
 
     def speed_profile(self, pose):
-        """(bend speed limit, reference speed) [m/s] from the progress point on (core.speed_profile)."""
+        """(bend speed limit, reference speed) [m/s] from the progress point on (core.speed_profile);
+        the reference speed is 0 without ``feedforward``."""
         p = self.params
-        return speed_profile(self.points, self.curvature, self.progress_index, pose[:2],
-                             p.lateral_accel_m_s2, p.decel_m_s2)
+        bend, reference = speed_profile(self.points, self.curvature, self.progress_index, pose[:2],
+                                        p.lateral_accel_m_s2, p.decel_m_s2, p.goal_handover_m)
+        return bend, reference if p.feedforward else 0.0
 
     def deviation(self, pose):
         """Distance [m] from the robot to the nearest point of the path."""

@@ -7,7 +7,8 @@ Regulated Pure Pursuit's curvature heuristic and a braking profile do:
 
 - at each path point j ahead, a bend of curvature k_j allows
   sqrt(a_lat / k_j) (lateral acceleration ``lateral_accel``);
-- the goal allows 0;
+- the goal allows 0, from ``handover`` before it (there the PIDs alone
+  bring the robot in: fed forward to the end, the lag carried it past);
 - from s_j metres before a point the robot may go sqrt(v_j^2 + 2 a s_j)
   (deceleration ``decel``), so it slows *ahead* of the bend, not inside it.
 
@@ -35,16 +36,18 @@ def menger_curvature(points, span_m):
     cross = (b[:, 0] - a[:, 0]) * (c[:, 1] - a[:, 1]) - (b[:, 1] - a[:, 1]) * (c[:, 0] - a[:, 0])
     with np.errstate(divide='ignore', invalid='ignore'):
         kappa = np.where(ab * bc * ca > 0, 2.0 * np.abs(cross) / (ab * bc * ca), 0.0)
-    out[k:-k] = kappa
+    # Three points span_m apart bend at most 2 / span_m (a right angle: sqrt 2 / span_m); closer
+    # ones (a short last segment at the goal) are no tighter bend, only a shorter chord.
+    out[k:-k] = np.minimum(kappa, 2.0 / span_m)
     return out
 
 
-def speed_profile(points, curvature, start, position, lateral_accel, decel):
+def speed_profile(points, curvature, start, position, lateral_accel, decel, handover=0.0):
     """(bend limit, reference speed) [m/s] for the robot at ``position`` following ``points``
     (``curvature`` from :func:`menger_curvature`, or None for no bend limit) from index
     ``start`` to the last point, the goal.  The bend limit leaves the goal out (a speed limit
-    that fell to 0 there would never let the robot arrive); the reference speed brakes for both.
-    inf: no limit."""
+    that fell to 0 there would never let the robot arrive); the reference speed brakes for both,
+    to 0 at ``handover`` [m] before the goal (the PIDs alone bring the robot in).  inf: no limit."""
     ahead = points[start:]
     s = math.dist(position, ahead[0]) + np.concatenate(([0.0], np.cumsum(np.hypot(*np.diff(ahead, axis=0).T))))
     bend = math.inf
@@ -53,4 +56,4 @@ def speed_profile(points, curvature, start, position, lateral_accel, decel):
         bends = kappa > 1e-9
         if bends.any():
             bend = float(np.min(np.sqrt(lateral_accel / kappa[bends] + 2.0 * decel * s[bends])))
-    return bend, min(bend, math.sqrt(2.0 * decel * s[-1]))
+    return bend, min(bend, math.sqrt(2.0 * decel * max(s[-1] - handover, 0.0)))

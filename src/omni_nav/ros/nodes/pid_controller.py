@@ -16,11 +16,13 @@ delay; core.pose_watchdog), and the robot drives again with the next fresh pose.
 | ~frame_id | map | frame of poses and set-points (empty set-point frame = this) |
 | ~clicked_point_waypoints | true | RViz "Publish Point" appends a waypoint (the thesis's joystick) |
 | ~trajectory_length | 600 | poses kept in ``~trajectory`` (sampled at 5 Hz) |
-| ~speed_limit_timeout | 0.5 | a ``speed_limit`` older than this no longer applies [s] |
+| ~speed_limit_timeout | 0.5 | a ``speed_limit``, ``bend_speed_limit``, ``reference_speed`` older is void [s] |
 | kp_x ... switch_distance_m | cfg/PositionController.cfg | dynamic_reconfigure, see README |
 
 Topics: subscribes ``setpoint`` (PoseStamped), ``speed_limit`` (std_msgs/Float64
-[m/s], the VFH's clearance limit; 0 = none), ``waypoints`` (nav_msgs/Path),
+[m/s], the VFH's clearance limit; 0 = none), ``bend_speed_limit`` and ``reference_speed``
+(Float64 [m/s], spatial_horizon's speed profile: a limit for the bends ahead, 0 = none, and
+the speed fed forward towards the set-point), ``waypoints`` (nav_msgs/Path),
 ``/clicked_point`` (PointStamped), ``pose`` (PoseStamped) and, with ``~use_odom``,
 ``odom`` (Odometry); publishes ``footprint`` (PolygonStamped in
 base_link, 5 Hz) and ``~trajectory`` (Path, the pose history);
@@ -71,6 +73,8 @@ class PidControllerNode:
         self.pose_timeout = get_float('pose_timeout', ControllerParams.pose_timeout_s, minimum=0.001)
         self.speed_limit_timeout = get_float('speed_limit_timeout', 0.5, minimum=0.01)
         self.speed_limit = (math.inf, -math.inf)      # (limit, receive time)
+        self.bend_limit = (math.inf, -math.inf)
+        self.reference_speed = (0.0, -math.inf)
         rate = get_float('rate', 100.0, minimum=1.0, maximum=1000.0)
         if not 1.0 / rate < self.pose_timeout:
             raise ParamError('~pose_timeout (%g s) must be longer than the control period (%g s)'
@@ -92,6 +96,8 @@ class PidControllerNode:
             rospy.Subscriber('odom', Odometry, self.on_pose, queue_size=1)
         rospy.Subscriber('setpoint', PoseStamped, self.on_setpoint, queue_size=1)
         rospy.Subscriber('speed_limit', Float64, self.on_speed_limit, queue_size=1)
+        rospy.Subscriber('bend_speed_limit', Float64, self.on_bend_limit, queue_size=1)
+        rospy.Subscriber('reference_speed', Float64, self.on_reference_speed, queue_size=1)
         rospy.Subscriber('waypoints', Path, self.on_waypoints, queue_size=1)
         self.footprint = PolygonStamped()
         self.footprint.header.frame_id = rospy.get_param('~base_frame', 'base_link')
@@ -192,6 +198,18 @@ class PidControllerNode:
             return
         self.speed_limit = (msg.data if msg.data > 0 else math.inf, rospy.get_time())
 
+    def on_bend_limit(self, msg):
+        if math.isnan(msg.data) or msg.data < 0:
+            rospy.logwarn_throttle(1.0, 'pid_controller: bend speed limit %r refused' % msg.data)
+            return
+        self.bend_limit = (msg.data if msg.data > 0 else math.inf, rospy.get_time())
+
+    def on_reference_speed(self, msg):
+        if not (math.isfinite(msg.data) and msg.data >= 0):
+            rospy.logwarn_throttle(1.0, 'pid_controller: reference speed %r refused' % msg.data)
+            return
+        self.reference_speed = (msg.data, rospy.get_time())
+
     def on_waypoints(self, msg):
         self.set_targets(msg.header.frame_id, conv.poses_from_path(msg), 'waypoints')
 
@@ -262,8 +280,11 @@ class PidControllerNode:
             return
         if dt <= 0.0:
             return
-        limit, received = self.speed_limit
-        self.controller.set_speed_limit(limit if now - received <= self.speed_limit_timeout else math.inf)
+        fresh = [value for value, received in (self.speed_limit, self.bend_limit)
+                 if now - received <= self.speed_limit_timeout]
+        self.controller.set_speed_limit(min(fresh, default=math.inf))
+        reference, received = self.reference_speed
+        self.controller.set_reference_speed(reference if now - received <= self.speed_limit_timeout else 0.0)
         out = self.controller.update(pose, dt)
         self.cmd_pub.publish(conv.twist_msg(out.cmd_body))
         self.publish_status(out.status)

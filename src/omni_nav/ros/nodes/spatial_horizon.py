@@ -41,7 +41,7 @@ from geometry_msgs.msg import PoseStamped
 from move_base_msgs.msg import MoveBaseAction, MoveBaseActionGoal, MoveBaseFeedback, MoveBaseResult
 from nav_msgs.msg import Odometry, Path
 from nav_msgs.srv import GetPlan, GetPlanRequest
-from std_msgs.msg import String
+from std_msgs.msg import Float64, String
 
 from omni_nav.cfg import SpatialHorizonConfig
 from omni_nav.core.navigation import Subgoals
@@ -52,7 +52,8 @@ from omni_nav.ros.frames import FrameError, FrameTransformer
 from omni_nav.ros.params import get_float, run_node, stack_params_from_ros
 from omni_nav.ros.waiting import Ticker, wait_until
 
-CONFIG_KEYS = ('lookahead_m', 'max_chord_error_m', 'min_lookahead_m',
+CONFIG_KEYS = ('lookahead_m', 'max_chord_error_m', 'min_lookahead_m', 'lateral_accel_m_s2', 'decel_m_s2',
+               'goal_handover_m', 'feedforward',
                'mode', 'subgoal_orientation', 'subgoal_reached_m', 'xy_tolerance_m',
                'yaw_tolerance_rad', 'max_path_deviation_m', 'progress_timeout_s', 'replan_period_s',
                'switch_ratio', 'blocked_replan_period_s', 'max_replan_failures', 'stall_timeout_s')
@@ -91,6 +92,8 @@ class SpatialHorizonNode:
         service = rospy.get_param('~make_plan_service', 'move_base/make_plan')
         self.make_plan = rospy.ServiceProxy(service, GetPlan)
         self.subgoal_pub = rospy.Publisher('subgoal', PoseStamped, queue_size=1, tcp_nodelay=True)
+        self.bend_limit_pub = rospy.Publisher('~bend_speed_limit', Float64, queue_size=1, tcp_nodelay=True)
+        self.reference_pub = rospy.Publisher('~reference_speed', Float64, queue_size=1, tcp_nodelay=True)
         self.plan_pub = rospy.Publisher('~global_plan', Path, queue_size=1, latch=True)
         self.status_pub = rospy.Publisher('~status', String, queue_size=1, latch=True)
         self.action_goal_pub = rospy.Publisher('move_base/goal', MoveBaseActionGoal, queue_size=1)
@@ -247,6 +250,10 @@ class SpatialHorizonNode:
                 pose = self.pose
                 with self.lock:
                     step = self.subgoals.step(pose, now, self.fresh_costmap(), self.vfh_status)
+                    bend_limit, reference = self.subgoals.horizon.speed_profile(pose)
+                # Before the subgoal: the controller has them when the VFH's set-point for it arrives.
+                self.bend_limit_pub.publish(Float64(data=bend_limit if math.isfinite(bend_limit) else 0.0))
+                self.reference_pub.publish(Float64(data=reference))
                 stamp = rospy.Time.now()
                 self.subgoal_pub.publish(conv.pose_stamped(step.subgoal, self.frames.fixed_frame, stamp))
                 self.server.publish_feedback(MoveBaseFeedback(
