@@ -102,6 +102,17 @@ def test_integral_zone_stops_integration_far_from_the_setpoint():
     assert pid.i_term > 0.0
 
 
+def test_leaving_the_integral_zone_empties_the_integrator():
+    """A held integral outside the zone would balance the P term at the zone's edge for ever
+    (kp e = -i: the error stays, the integrator never runs again)."""
+    pid = PID(PIDGains(kp=1.0, ki=5.0, integral_zone=0.1))
+    for _ in range(100):
+        pid.compute(-0.08, 0.01)
+    assert pid.i_term < -0.03
+    assert pid.compute(0.2, 0.01) == pytest.approx(0.2)
+    assert pid.i_term == 0.0
+
+
 def test_back_calculation_settles_where_integration_and_tracking_balance():
     """PI (kp 1, ki 1: Tt = Ti = kp / ki = 1 s) held in saturation at 0.5 by a constant error 1:
     the integrator stops where ki e = (raw - 0.5) / Tt, i.e. raw = 1.5 and the integral 0.5

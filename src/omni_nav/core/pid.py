@@ -5,8 +5,11 @@
 - Anti-windup: back-calculation (Astrom and Rundqwist), the integrator is
   driven by (u_sat - u) / Tt with Tt = sqrt(Ti * Td), or Ti when Td = 0,
   where Ti = Kp / Ki and Td = Kd / Kp.  Optionally (beyond the thesis) the
-  integrator only runs while |error| <= ``integral_zone``: a set-point that
-  moves ahead of the robot (continuous subgoals) does not wind it up.
+  integrator only runs while |error| <= ``integral_zone`` and is emptied
+  outside it: a set-point that moves ahead of the robot (continuous
+  subgoals) does not wind it up, and an integral held outside the zone
+  cannot balance the P term there (it held the robot 0.2 m short of the
+  goal, at the zone's edge, once a feedforward made it overshoot).
 The caller supplies dt on every call; nothing here reads a clock.
 """
 import math
@@ -87,7 +90,9 @@ class PID:
         g = self.gains
         prev = error if self._prev_error is None else self._prev_error
         self.p_term = g.kp * error
-        if integrate and g.ki > 0 and (g.integral_zone <= 0 or abs(error) <= g.integral_zone):
+        if g.integral_zone > 0 and abs(error) > g.integral_zone:
+            self.i_term = 0.0
+        elif integrate and g.ki > 0:
             self.i_term += g.ki * dt * 0.5 * (error + prev)
         if g.kd > 0:
             tf = g.kd / (g.kp * g.n_filter)
