@@ -100,7 +100,7 @@ demo: build
 	@$(ENV) roslaunch omni_nav demo.launch results_dir:=$(RESULTS)
 
 bench: build
-	@$(ENV) $(PYTHON) bench/run_all.py $(BENCH_ARGS)
+	@$(ENV) $(PYTHON) bench/run_all.py
 
 bench-full: build
 	@$(ENV) $(PYTHON) bench/run_all.py --full

@@ -5,11 +5,12 @@ Protocol (shared/benchmarks/barn/README.md): start 2.175 m before the field,
 goal 10 m on; success = within 1 m of the goal, no collision, under 100 s;
 score = success x OT / clip(T, 2 OT, 8 OT), OT = reference length / 2 m/s.
 Variants: the thesis VFH, each improvement on its own, all together, all
-but the clearance speed limit, and the last two again with imperfect sensors
+but the speed profile (bend limit and feedforward, issue 17), all but the
+clearance speed limit, and the last three again with imperfect sensors
 (mocap noise 5 mm / 5 mrad, 5 % of scans lost, 100 ms latency on poses and
 scans) to show what the speed limit buys.  The single improvements run on
-every 5th world; the other variants on the same subset (quick) or on all 50
-worlds (``--full``).  Runs in parallel on the machine's cores.
+every 5th world, the other variants on all 50.  Runs in parallel on the
+machine's cores.
 """
 import multiprocessing
 import sys
@@ -28,10 +29,12 @@ from omni_nav.sim.runner import Scenario, run_scenario
 
 DWA = {'success': 88.0, 'collision': 4.8, 'timeout': 7.2, 'time': 33.47, 'score': 0.1693}
 NO_LIMIT = 'improved, no speed limit'
+NO_PROFILE = 'improved, no speed profile'      # session 6's stack: no bend limit, no feedforward
 LATE = ', 100 ms latency'
 LATE_FAULTS = Faults(pose_noise_std=(0.005, 0.005, 0.005), scan_drop_prob=0.05, latency_s=0.1)
 SINGLES = ['+footprint', '+hysteresis', '+replanning']
-VARIANTS = ['thesis'] + SINGLES + ['improved', NO_LIMIT, 'improved' + LATE, NO_LIMIT + LATE]
+VARIANTS = ['thesis'] + SINGLES + ['improved', NO_PROFILE, NO_LIMIT,
+                                   'improved' + LATE, NO_PROFILE + LATE, NO_LIMIT + LATE]
 
 
 def variant_config(robot, name):
@@ -42,6 +45,8 @@ def variant_config(robot, name):
         return thesis
     if name == 'improved':
         return improved
+    if name == NO_PROFILE:
+        return improved.with_values(horizon=improved.horizon.with_values(lateral_accel_m_s2=0.0, feedforward=False))
     if name == NO_LIMIT:
         return improved.with_values(vfh=improved.vfh.with_values(slowdown_time_s=0.0))
     if name == '+footprint':
@@ -80,10 +85,9 @@ def summarise(rows):
 
 
 def main():
-    full = '--full' in sys.argv
     every = barn_indices(shared_dir() + '/benchmarks/barn')
     subset = every[::5]
-    indices = every if full else subset
+    indices = every
     # Each single improvement on the subset, the other variants on ``indices``.
     jobs = [(i, v) for v in VARIANTS if v not in SINGLES for i in indices] + \
         [(i, v) for v in SINGLES for i in subset]

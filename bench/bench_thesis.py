@@ -82,39 +82,65 @@ def lookahead():
     plot_runs(os.path.join(PLOTS, 'lookahead.png'), world, curves, 'look-ahead L [m]')
 
 
-BEND_VARIANTS = (('fixed L 1.0 m (thesis)', dict(max_chord_error_m=0.0)),
-                 ('fixed L 0.5 m', dict(max_chord_error_m=0.0, lookahead_m=0.5)),
-                 ('adaptive: chord 0.03 m, L >= 0.3 m', dict(max_chord_error_m=0.03, min_lookahead_m=0.3)),
-                 ('adaptive: chord 0.05 m, L >= 0.3 m', dict(max_chord_error_m=0.05, min_lookahead_m=0.3)),
-                 ('adaptive: chord 0.03 m, L >= 0.25 m', dict(max_chord_error_m=0.03, min_lookahead_m=0.25)),
-                 ('adaptive: chord 0.05 m, L >= 0.25 m (improved default)', {}),
-                 ('adaptive: chord 0.03 m, L >= 0.2 m', dict(max_chord_error_m=0.03, min_lookahead_m=0.2)))
+# The look-ahead lever alone (the speed profile off), then the speed levers on the adaptive look-ahead.
+NO_PROFILE = dict(lateral_accel_m_s2=0.0, feedforward=False)
+BEND_VARIANTS = (('fixed L 1.0 m (thesis)', dict(NO_PROFILE, max_chord_error_m=0.0)),
+                 ('fixed L 0.5 m', dict(NO_PROFILE, max_chord_error_m=0.0, lookahead_m=0.5)),
+                 ('adaptive: chord 0.03 m, L >= 0.3 m', dict(NO_PROFILE, max_chord_error_m=0.03, min_lookahead_m=0.3)),
+                 ('adaptive: chord 0.05 m, L >= 0.3 m', dict(NO_PROFILE, max_chord_error_m=0.05, min_lookahead_m=0.3)),
+                 ('adaptive: chord 0.03 m, L >= 0.25 m', dict(NO_PROFILE, max_chord_error_m=0.03,
+                                                              min_lookahead_m=0.25)),
+                 ('adaptive: chord 0.05 m, L >= 0.25 m', NO_PROFILE),
+                 ('adaptive: chord 0.03 m, L >= 0.2 m', dict(NO_PROFILE, max_chord_error_m=0.03, min_lookahead_m=0.2)))
+PI_IZ = dict(kp=(1.5,) * 3, ki=(0.5,) * 3, integral_zone_m=0.15)
+SPEED_VARIANTS = (('adaptive look-ahead only (P)', NO_PROFILE, {}),
+                  ('+ bend limit 1 m/s^2 (P)', dict(feedforward=False), {}),
+                  ('+ feedforward, no bend limit (P)', dict(lateral_accel_m_s2=0.0), {}),
+                  ('+ bend limit 2 m/s^2 + feedforward (P)', dict(lateral_accel_m_s2=2.0), {}),
+                  ('+ bend limit 1 m/s^2 + feedforward (P, improved default)', {}, {}),
+                  ('adaptive look-ahead only (PI, integral zone 0.15)', NO_PROFILE, PI_IZ),
+                  ('+ bend limit 1 m/s^2 + feedforward (PI, integral zone 0.15)', {}, PI_IZ))
+
+
+def course_run(world, robot, horizon, controller):
+    return run_scenario(Scenario(robot, world.start, [world.goal], world=world,
+                                 nav=nav_params(robot, 'improved', **horizon),
+                                 params=ControllerParams(**dict(dict(kp=(2.0,) * 3), **controller)), timeout_s=60.0))
+
+
+def course_cell(run):
+    mean, worst = run.path_tracking_error()
+    return '%s%.1f, %.3f / %.3f' % ('' if run.reached else 'NOT REACHED ', run.time_to_goal_s, mean, worst)
 
 
 def bends():
-    """Issue 17's look-ahead lever on the S-shape course: the variants side by side."""
+    """Issue 17's levers on the S-shape course: the look-ahead, then the speed profile."""
     world = load_world(os.path.join(MAPS, 'world_course.yaml'))
-    print('\n### Path following on bends: the adaptive look-ahead (S-shape course, improved stack, P Kp 2)\n')
+    print('\n### Path following on bends: the adaptive look-ahead (S-shape course, improved stack without the '
+          'speed profile, P Kp 2)\n')
     print('Distance from the first plan, mean over time / max; goal: mean <= 0.02 m, max <= 0.06 m, time no '
           'worse than with the fixed L (issue: 14.8 s omni, 10.9 s mecanum).\n')
     print('| variant | omni: time [s], mean / max [m] | mecanum: time [s], mean / max [m] |')
     print('|---|---|---|')
-    errors = {}
     for label, changes in BEND_VARIANTS:
-        cells = []
-        for robot_name in ('omni', 'mecanum'):
-            robot = load_robot(robot_name)
-            run = run_scenario(Scenario(robot, world.start, [world.goal], world=world,
-                                        nav=nav_params(robot, 'improved', **changes),
-                                        params=ControllerParams(kp=(2.0,) * 3), timeout_s=60.0))
-            mean, worst = run.path_tracking_error()
-            cells.append('%s%.1f, %.3f / %.3f' % ('' if run.reached else 'NOT REACHED ', run.time_to_goal_s,
-                                                  mean, worst))
-            if robot_name == 'omni' and label.startswith(('fixed L 1.0', 'adaptive: chord 0.05 m, L >= 0.25')):
-                errors[label] = run
+        cells = [course_cell(course_run(world, load_robot(name), changes, {})) for name in ('omni', 'mecanum')]
         print('| %s | %s |' % (label, ' | '.join(cells)))
-    plot_runs(os.path.join(PLOTS, 'bends.png'), world, list(errors.items()), 'omni,')
-    plot_error_along_path(os.path.join(PLOTS, 'bends_error.png'), errors)
+    print('\n### Path following on bends: the speed levers (S-shape course, adaptive look-ahead, Kp 2 or PI)\n')
+    print('Bend limit: sqrt(a_lat / curvature) for the bends ahead, braking at 1 m/s^2; feedforward: the '
+          "horizon's reference speed (bends and the goal, 0 within 0.2 m of it) added towards the set-point.\n")
+    print('| variant | omni: time [s], mean / max [m] | mecanum: time [s], mean / max [m] |')
+    print('|---|---|---|')
+    plotted = {}
+    for label, horizon, controller in SPEED_VARIANTS:
+        runs = [course_run(world, load_robot(name), horizon, controller) for name in ('omni', 'mecanum')]
+        print('| %s | %s |' % (label, ' | '.join(course_cell(r) for r in runs)))
+        if label.startswith(('adaptive look-ahead only (P)', '+ feedforward, no',
+                             '+ bend limit 1 m/s^2 + feedforward (P, improved')):
+            plotted[label] = runs[1]
+    plotted = dict([('fixed L 1.0 m (thesis)', course_run(world, load_robot('mecanum'), BEND_VARIANTS[0][1], {}))]
+                   + list(plotted.items()))
+    plot_runs(os.path.join(PLOTS, 'bends.png'), world, list(plotted.items()), 'mecanum,')
+    plot_error_along_path(os.path.join(PLOTS, 'bends_error.png'), plotted)
 
 
 def plot_error_along_path(path, runs):
@@ -194,6 +220,9 @@ def plot_runs(path, world, runs, legend):
     ax.imshow(world.occupied, origin='lower', extent=(x0, x1, y0, y1), cmap='Greys', alpha=0.6)
     static = world.static_map.data >= MAP_OCCUPIED
     ax.contour(static, levels=[0.5], origin='lower', extent=world.static_map.extent(), colors='k', linewidths=0.5)
+    plan = next((run.plan for _label, run in runs if run.plan), None)
+    if plan:
+        ax.plot(*np.asarray(plan)[:, :2].T, 'k--', linewidth=0.8, label='first plan')
     for label, run in runs:
         ax.plot(run.pose[:, 0], run.pose[:, 1], label='%s %s' % (legend, label))
     ax.plot(*world.start[:2], 'go')
