@@ -11,8 +11,11 @@ from scipy.sparse.csgraph import dijkstra
 from omni_nav.core import costmap as cm
 from omni_nav.core.grid_map import GridMap
 from omni_nav.core.grid_search import search
+from omni_nav.core.local_costmap import LocalCostmap
 from omni_nav.core.movingai import read_map, read_scen
+from omni_nav.core.navigation import nav_params
 from omni_nav.core.planner import GlobalPlanner, PlannerParams, PlanningError
+from omni_nav.core.robot import load_robot
 from needs import benchmark_dir
 
 
@@ -231,6 +234,26 @@ def test_movingai_optimal_lengths(folder, name):
     for s in scenarios[::max(1, len(scenarios) // 12)]:
         cost, _, _ = search(mult, (s.start[1], s.start[0]), (s.goal[1], s.goal[0]))
         assert abs(cost - s.optimal_length) <= s.length_tolerance(), s
+
+
+def test_cells_the_local_costmap_never_saw_keep_what_the_planner_remembers():
+    """Only cells the local costmap knows clear the observed layer: the improved preset's local
+    costmap reports never-seen cells as unknown (-1), not free (with free, the robot forgot each
+    side's obstacles on the other side and shuttled between them: generated world 116)."""
+    planner = arena_planner()
+    local = GridMap(np.zeros((30, 30), dtype=np.int8), 0.05, (0.5, 1.75, 0.0))
+    local.data[5:25, 14:16] = 100
+    planner.merge_local(local)
+    unseen = np.full((30, 30), -1, dtype=np.int8)
+    planner.merge_local(GridMap(unseen, 0.05, (0.5, 1.75, 0.0)))
+    assert planner.observed.sum() == 40
+    robot = load_robot('mecanum')
+    assert nav_params(robot, 'improved').costmap.track_unknown
+    assert not nav_params(robot, 'thesis').costmap.track_unknown        # no observed layer there
+    costmap = LocalCostmap(nav_params(robot, 'improved').costmap)
+    costmap.update(np.full(8, np.inf), np.linspace(-0.2, 0.2, 8), (0.0, 0.0, 0.0), (0.0, 0.0), 0.0)
+    values = costmap.grid().data
+    assert (values == -1).any() and (values == 0).any()        # behind the beams: unknown
 
 
 def test_an_observed_face_is_not_cleared_a_cell_at_a_time():

@@ -124,3 +124,19 @@ def test_the_robot_leaves_the_pocket_of_generated_world_32():
                                 params=ControllerParams(kp=(2.0, 2.0, 2.0)), stop_on_collision=True))
     assert run.collisions == 0
     assert run.reached, run.failure
+
+
+def test_the_robot_commits_to_a_way_round_in_generated_world_116():
+    """Generated world 116 (obstacle fraction 0.15): both ways round the first obstacle are closed
+    further on.  While the local costmap reported never-seen cells as free, the planner's observed
+    layer forgot each way's obstacles when the robot stood at the other: it shuttled 2.3 m
+    between them, each way blocked in turn, until stalled (7 replans).  Unknown cells kept unknown,
+    it finds the third way."""
+    robot = load_robot('mecanum')
+    case, _ = generate(*sweep(117)[116], robot.footprint)
+    run = run_scenario(Scenario(robot, case.start, [case.goal], world=case.world, nav=nav_params(robot, 'improved'),
+                                timeout_s=TIME_LIMIT_S, success_radius_m=SUCCESS_RADIUS_M, settle_after_s=0.0,
+                                params=ControllerParams(kp=(2.0, 2.0, 2.0)), stop_on_collision=True))
+    assert run.collisions == 0
+    assert run.reached, run.failure
+

@@ -92,8 +92,11 @@ def nav_params(robot, preset='improved', padding_m=None, **horizon):
     vfh = vfh_preset(variant, robot)
     vfh = vfh.with_values(enabled=enabled, footprint_padding_m=padding if vfh.footprint else
                           vfh.footprint_padding_m)
+    # A planner that folds the local costmap in must tell never-seen cells from free ones: a
+    # never-seen cell reported free cleared the obstacles it remembered there (generated world 116).
     costmap = LocalCostmapParams(inscribed_radius_m=robot.inscribed_radius_m,
-                                 inflation_radius_m=max(0.55, robot.inscribed_radius_m + 0.1)).validate()
+                                 inflation_radius_m=max(0.55, robot.inscribed_radius_m + 0.1),
+                                 track_unknown=observed).validate()
     if preset == 'improved':
         horizon = dict(IMPROVED_HORIZON, **horizon)
     return NavParams(preset, planner, HorizonParams(**horizon).validate(), costmap, vfh,

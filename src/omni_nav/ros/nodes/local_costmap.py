@@ -7,7 +7,7 @@
 | ~inflation_radius, ~cost_scaling_factor | max(0.55, r + 0.1), 10.0 | costmap_2d inflation |
 | ~obstacle_range, ~raytrace_range | 5.0, 6.0 | mark / clear ranges [m] |
 | ~decay_time | 0.0 | forget obstacles unseen for [s], 0 = never |
-| ~track_unknown | false | never-seen cells -1 (true) or free |
+| ~track_unknown | preset (improved: true) | never-seen cells -1 (true) or free; the planner's observed layer needs -1 |
 | ~publish_rate | 0.0 | OccupancyGrid rate [Hz]; 0 = one costmap per scan, stamped with the scan |
 | ~static_layer | true | the occupied cells of ``map`` are lethal in the window too (costmap_2d's static layer) |
 | ~frame_id, ~base_frame | map, base_link | fixed frame and robot frame |
