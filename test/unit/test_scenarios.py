@@ -139,4 +139,3 @@ def test_the_robot_commits_to_a_way_round_in_generated_world_116():
                                 params=ControllerParams(kp=(2.0, 2.0, 2.0)), stop_on_collision=True))
     assert run.collisions == 0
     assert run.reached, run.failure
-
