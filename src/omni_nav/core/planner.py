@@ -20,13 +20,14 @@ on the same configuration space.
 import math
 from dataclasses import dataclass, replace
 
+import numba
 import numpy as np
 from scipy import ndimage
 
 from omni_nav.core import costmap as cm
 from omni_nav.core.footprint import footprint_kernel
 from omni_nav.core.grid_search import search
-from omni_nav.core.raytrace import bresenham_rays
+from omni_nav.core.raytrace import round_quotient
 
 ORIENTATION_MODES = ('none', 'forward', 'goal')
 
@@ -107,24 +108,52 @@ def shortcut_path(cells, multiplier, window=400):
     From each kept cell, jump to the farthest later path cell (within
     ``window``) whose straight Bresenham line is passable and never enters a
     cell costlier than the costliest one of the path section it replaces, so
-    the shortcut stays as far from obstacles as the grid path did.
+    the shortcut stays as far from obstacles as the grid path did.  Compiled:
+    the lines are walked from the farthest candidate down and each stops at its
+    first offending cell.
     """
-    path = np.asarray(cells, dtype=np.int64)
-    mult = multiplier[path[:, 0], path[:, 1]]
+    path = np.ascontiguousarray(np.asarray(cells, dtype=np.int64).reshape(-1, 2))
+    keep = _shortcuts(path, np.ascontiguousarray(multiplier, dtype=np.float64), window)
+    return [tuple(path[k]) for k in keep]
+
+
+@numba.njit(cache=True)
+def _line_ok(mult, r0, c0, r1, c1, worst):
+    """Whether every cell of the Bresenham line (raytrace.bresenham_rays' cells) is passable and
+    no costlier than ``worst``."""
+    rows, cols = mult.shape
+    dc, dr = c1 - c0, r1 - r0
+    n = max(abs(dc), abs(dr))
+    safe = max(n, 1)
+    for i in range(n + 1):
+        c = min(max(c0 + round_quotient(dc * i, safe), 0), cols - 1)
+        r = min(max(r0 + round_quotient(dr * i, safe), 0), rows - 1)
+        m = mult[r, c]
+        if m < 0 or m > worst + 1e-9:
+            return False
+    return True
+
+
+@numba.njit(cache=True)
+def _shortcuts(path, mult, window):
+    n = path.shape[0]
     keep = [0]
     i = 0
-    while i < len(path) - 1:
-        hi = min(len(path), i + window)
-        ends = path[i + 1:hi]
-        cols, rows, valid = bresenham_rays(path[i, 1], path[i, 0], ends[:, 1], ends[:, 0])
-        line = np.where(valid, multiplier[rows.clip(0, multiplier.shape[0] - 1),
-                                          cols.clip(0, multiplier.shape[1] - 1)], 0.0)
-        worst_allowed = np.maximum.accumulate(mult[i + 1:hi])
-        ok = (line.min(axis=1) >= 0) & (line.max(axis=1) <= worst_allowed + 1e-9)
-        j = i + 1 + int(np.nonzero(ok)[0].max()) if ok.any() else i + 1
+    while i < n - 1:
+        hi = min(n, i + window)
+        worst = np.empty(hi - i - 1)
+        running = -np.inf
+        for k in range(i + 1, hi):
+            running = max(running, mult[path[k, 0], path[k, 1]])
+            worst[k - i - 1] = running
+        j = i + 1
+        for k in range(hi - 1, i, -1):
+            if _line_ok(mult, path[i, 0], path[i, 1], path[k, 0], path[k, 1], worst[k - i - 1]):
+                j = k
+                break
         keep.append(j)
         i = j
-    return [tuple(path[k]) for k in keep]
+    return keep
 
 
 def resample(points, spacing):

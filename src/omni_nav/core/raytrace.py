@@ -13,7 +13,7 @@ import numpy as np
 
 
 @numba.njit(cache=True)
-def _rounded(num, n):
+def round_quotient(num, n):
     """round(num / n), halves away from zero, from the float quotient (as the vectorised form)."""
     v = num / n
     if v >= 0:
@@ -28,12 +28,12 @@ def _fill_rays(c0, r0, c1, r1, cols, rows, valid):
         n = max(abs(dc), abs(dr))
         safe = max(n, 1)
         for i in range(n + 1):
-            cols[k, i] = c0 + _rounded(dc * i, safe)
-            rows[k, i] = r0 + _rounded(dr * i, safe)
+            cols[k, i] = c0 + round_quotient(dc * i, safe)
+            rows[k, i] = r0 + round_quotient(dr * i, safe)
             valid[k, i] = True
         for i in range(n + 1, cols.shape[1]):      # padding, as the vectorised table: the line
-            cols[k, i] = c0 + _rounded(dc * i, safe)     # continued past its end, marked invalid
-            rows[k, i] = r0 + _rounded(dr * i, safe)
+            cols[k, i] = c0 + round_quotient(dc * i, safe)     # continued past its end, marked invalid
+            rows[k, i] = r0 + round_quotient(dr * i, safe)
 
 
 def bresenham_rays(c0, r0, c1, r1):
@@ -65,8 +65,8 @@ def clear_rays(obstacle, known, c0, r0, c1, r1, hit):
         n = max(abs(dc), abs(dr))
         safe = max(n, 1)
         for i in range(n if hit[k] else n + 1):
-            c = c0 + _rounded(dc * i, safe)
-            r = r0 + _rounded(dr * i, safe)
+            c = c0 + round_quotient(dc * i, safe)
+            r = r0 + round_quotient(dr * i, safe)
             if 0 <= c < cols and 0 <= r < rows:
                 obstacle[r, c] = False
                 known[r, c] = True
