@@ -60,12 +60,14 @@ def test_the_horizon_gives_no_bend_limit_unless_asked():
     assert on.speed_profile((0.0, 0.0))[0] == want < 2.3
 
 
-def test_feedforward_adds_the_reference_speed_towards_the_set_point():
+def test_feedforward_fills_the_p_term_up_to_the_reference_speed_towards_the_set_point():
     ctrl = PositionController(ControllerParams(kp=(0.5,) * 3, feedforward_gain=1.0, stop_time_s=0.2))
-    ctrl.set_goal((0.3, 0.4, 0.0))                              # 0.5 m away
+    ctrl.set_goal((0.3, 0.4, 0.0))                              # 0.5 m away: P alone 0.25 m/s
     ctrl.set_reference_speed(0.8)
     out = ctrl.update((0.0, 0.0, 0.0), 0.01)
-    assert np.allclose(out.cmd_world[:2], (0.5 * 0.3 + 0.8 * 0.6, 0.5 * 0.4 + 0.8 * 0.8))
+    assert np.allclose(out.cmd_world[:2], (0.8 * 0.6, 0.8 * 0.8))
+    ctrl.set_reference_speed(0.1)                               # below what P asks: P alone
+    assert np.allclose(ctrl.update((0.0, 0.0, 0.0), 0.01).cmd_world[:2], (0.15, 0.2))
     without = PositionController(ControllerParams(kp=(0.5,) * 3, stop_time_s=0.2, feedforward_gain=0.0))
     without.set_goal((0.3, 0.4, 0.0))
     without.set_reference_speed(0.8)

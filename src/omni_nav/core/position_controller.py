@@ -179,8 +179,8 @@ class PositionController:
 
     def set_reference_speed(self, speed):
         """The path's reference speed [m/s] (core.speed_profile), fed forward towards the set-point
-        with ``feedforward_gain`` (measured against the path tangent 0.2 m ahead: that cut bends
-        more, bench/RESULTS.md)."""
+        with ``feedforward_gain`` (towards the set-point rather than along the path tangent 0.2 m
+        ahead: the tangent cut the S-course's bends more, 3.7 instead of 2.3 cm mean)."""
         if not speed >= 0:
             raise ValueError('reference speed must be >= 0, got %r' % (speed,))
         self.reference_speed = float(speed)
@@ -291,18 +291,21 @@ class PositionController:
         return out
 
     def _feedforward(self, ex, ey, differential):
-        """Velocity fed forward towards the set-point: the PIDs correct the error, the feedforward
-        carries the motion (none while settling on the goal or driving differentially).
+        """Velocity fed forward towards the set-point: what the P term lacks of the reference speed
+        (``feedforward_gain`` x it), so the robot moves at least at the reference speed while the
+        PIDs correct the error (none while settling on the goal or driving differentially).
 
+        Filled up, not added: added to a P term that already saturates on straights, it ran the
+        robot faster into the goal (5 cm past it) and, with an integral, slower out of its windup.
         With the P term it never asks more than distance / ``stop_time_s`` towards the set-point:
-        the plant lags the command by that time constant, so a faster robot would coast past
-        the set-point (past the goal, where the path ends).
+        the plant lags the command by that time constant, so a faster robot would coast past it.
         """
         p = self.params
         distance = math.hypot(ex, ey)
-        speed = p.feedforward_gain * self.reference_speed
+        kp = max(p.kp[0], p.kp[1])
+        speed = p.feedforward_gain * self.reference_speed - kp * distance
         if p.stop_time_s > 0:
-            speed = min(speed, distance * (1.0 / p.stop_time_s - max(p.kp[0], p.kp[1])))
+            speed = min(speed, distance * (1.0 / p.stop_time_s - kp))
         if speed <= 0 or self.settling or differential or distance < 1e-9:
             return 0.0, 0.0
         return speed * ex / distance, speed * ey / distance
