@@ -12,13 +12,12 @@ scans) to show what the speed limit buys.  The single improvements run on
 every 5th world, the other variants on all 50.  Runs in parallel on the
 machine's cores.
 """
-import multiprocessing
 import sys
 import time
 
 import numpy as np
 
-from bench_common import header, shared_dir
+from bench_common import header, shared_dir, sweep_options
 
 from omni_nav.core.position_controller import ControllerParams
 from omni_nav.core.robot import load_robot
@@ -26,6 +25,7 @@ from omni_nav.sim.barn import TIME_LIMIT_S, SUCCESS_RADIUS_M, barn_indices, load
 from omni_nav.sim.faults import Faults
 from omni_nav.core.navigation import nav_params
 from omni_nav.sim.runner import Scenario, run_scenario
+from omni_nav.sim.sweep import Progress, run_jobs
 
 DWA = {'success': 88.0, 'collision': 4.8, 'timeout': 7.2, 'time': 33.47, 'score': 0.1693}
 NO_LIMIT = 'improved, no speed limit'
@@ -91,14 +91,10 @@ def main():
     # Each single improvement on the subset, the other variants on ``indices``.
     jobs = [(i, v) for v in VARIANTS if v not in SINGLES for i in indices] + \
         [(i, v) for v in SINGLES for i in subset]
-    rows = []
-    with multiprocessing.Pool() as pool:
-        for k, row in enumerate(pool.imap_unordered(run_one, jobs), 1):
-            rows.append(row)
-            print('  [%3d/%d] world %3d %-12s %s in %.1f s (%.1f s simulated)' % (
-                k, len(jobs), row['index'], row['variant'],
-                'success' if row['success'] else 'collision' if row['collision'] else 'time-out',
-                row['wall'], row['sim']), file=sys.stderr, flush=True)
+    workers, scheduler = sweep_options(sys.argv)
+    rows = run_jobs(run_one, jobs, workers, scheduler, Progress(len(jobs), label='BARN runs'),
+                    describe=lambda row: 'world %d %s: %s' % (row['index'], row['variant'], 'success' if row['success']
+                                                              else 'collision' if row['collision'] else 'time-out'))
     print(header('BARN navigation (mecanum robot, Kp 2)'))
     print('Headless runner; time-outs include runs that stopped without reaching the goal. Each single '
           'improvement ran on the subset of %d worlds (every 5th), the other variants on %d. "%s": mocap noise '

@@ -31,6 +31,15 @@ def median_time(func, number, repeat=7):
     return statistics.median(samples)
 
 
+def sweep_options(argv):
+    """(workers, scheduler) from ``--workers N`` (default: every core) and ``--scheduler ADDRESS``
+    (a dask.distributed scheduler) in ``argv``; see omni_nav.sim.sweep."""
+    def value(flag):
+        return argv[argv.index(flag) + 1] if flag in argv and argv.index(flag) + 1 < len(argv) else None
+    workers = int(value('--workers') or os.cpu_count())
+    return workers, value('--scheduler')
+
+
 def shared_dir():
     """The shared/ folder beside the repository (benchmark data)."""
     return os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'shared'))

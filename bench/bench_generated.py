@@ -7,13 +7,12 @@ collision, under 100 s), the mecanum robot, the improved stack, Kp 2; 100 worlds
 Scores use the generator's reference (the padded footprint's shortest way), not BARN's cell
 paths: they are not comparable with the shared 50's.
 """
-import multiprocessing
 import sys
 import time
 
 import numpy as np
 
-from bench_common import header
+from bench_common import header, sweep_options
 
 from omni_nav.core.navigation import nav_params
 from omni_nav.core.position_controller import ControllerParams
@@ -21,6 +20,7 @@ from omni_nav.core.robot import load_robot
 from omni_nav.sim.barn import SUCCESS_RADIUS_M, TIME_LIMIT_S
 from omni_nav.sim.barn_generator import generate, sweep
 from omni_nav.sim.runner import Scenario, run_scenario
+from omni_nav.sim.sweep import Progress, run_jobs
 
 
 def run_world(spec):
@@ -42,13 +42,11 @@ def main():
     print(header('Generated BARN-like worlds (headless)'))
     print('\n### %d generated worlds (sim.barn_generator: cave-rule cellular automaton, connectivity for the '
           'padded footprint), mecanum, improved stack, Kp 2\n' % count)
-    results, started = [], time.monotonic()
-    with multiprocessing.Pool() as pool:
-        for k, r in enumerate(pool.imap_unordered(run_world, sweep(count)), 1):
-            results.append(r)
-            print('  [%3d/%d] seed %3d fraction %.3f %s in %.1f s' % (
-                k, count, r['seed'], r['fraction'], 'ok' if r['ok'] else 'collision' if r['collided']
-                else 'FAILED', r['wall']), file=sys.stderr, flush=True)
+    started = time.monotonic()
+    workers, scheduler = sweep_options(sys.argv)
+    results = run_jobs(run_world, sweep(count), workers, scheduler, Progress(count, label='worlds'),
+                       describe=lambda r: 'seed %d: %s' % (r['seed'], 'ok' if r['ok'] else 'collision' if r['collided']
+                                                           else 'FAILED'))
     fractions = np.array([r['fraction'] for r in results])
     edges = np.quantile(fractions, [0.0, 1 / 3, 2 / 3, 1.0])
     print('| obstacle fraction | worlds | success | collisions | failures | mean time [s] | mean score |')
@@ -70,7 +68,8 @@ def main():
         print('\nNot reached: ' + '; '.join('seed %d (fraction %.3f, %d replans%s)' % (
             r['seed'], r['fraction'], r['replans'], ', ' + r['failure'] if r['failure'] else ', time-out')
             for r in failed) + '.')
-    print('\nWall time %.0f s on %d processes.' % (time.monotonic() - started, multiprocessing.cpu_count()))
+    where = 'the dask cluster at ' + scheduler if scheduler else '%d processes' % workers
+    print('\nWall time %.0f s on %s.' % (time.monotonic() - started, where))
 
 
 if __name__ == '__main__':

@@ -239,7 +239,7 @@ def test_run_scenarios_cli(tmp_path, capsys):
     assert run_scenarios.main([str(path)]) == 0
     captured = capsys.readouterr()
     assert captured.out.count('| yes |') == 2
-    assert '[2/2] obstacle: success' in captured.err
+    assert '2/2 scenarios' in captured.err and 'obstacle: success' in captured.err
     path.write_text('scenarios: []\n')
     assert run_scenarios.main([str(path)]) == 2
     path.write_text('scenarios:\n  - {name: bad, robot: tricycle}\n')
