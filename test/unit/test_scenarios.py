@@ -111,17 +111,22 @@ def test_pi_on_the_course_passes_the_wall_tips():
     assert run.collisions == 0
 
 
-def test_the_robot_leaves_the_pocket_of_generated_world_32():
-    """Generated world seed 32 (bench_generated's sweep; obstacle fraction 0.16): the robot enters
-    a pocket above the reference route whose far gap is closed.  When the planner's observed
-    layer let grazing beams clear a face a cell at a time, the gap looked closed from near and
-    open from afar, the replans alternated, and the goal lived to the 100 s time-out (83
-    replans).  Kept faces make it commit to the way out below."""
+def generated_run(seed):
+    """Generated world ``seed`` of bench_generated's sweep, with the BARN protocol and the improved stack."""
     robot = load_robot('mecanum')
-    case, _ = generate(*sweep(33)[32], robot.footprint)
-    run = run_scenario(Scenario(robot, case.start, [case.goal], world=case.world, nav=nav_params(robot, 'improved'),
-                                timeout_s=TIME_LIMIT_S, success_radius_m=SUCCESS_RADIUS_M, settle_after_s=0.0,
-                                params=ControllerParams(kp=(2.0, 2.0, 2.0)), stop_on_collision=True))
+    case, _ = generate(*sweep(seed + 1)[seed], robot.footprint)
+    return run_scenario(Scenario(robot, case.start, [case.goal], world=case.world, nav=nav_params(robot, 'improved'),
+                                 timeout_s=TIME_LIMIT_S, success_radius_m=SUCCESS_RADIUS_M, settle_after_s=0.0,
+                                 params=ControllerParams(kp=(2.0, 2.0, 2.0)), stop_on_collision=True))
+
+
+def test_the_robot_leaves_the_pocket_of_generated_world_32():
+    """Generated world seed 32 (obstacle fraction 0.16): the robot enters a pocket above the
+    reference route whose far gap is closed.  When the planner's observed layer let grazing
+    beams clear a face a cell at a time, the gap looked closed from near and open from afar,
+    the replans alternated, and the goal lived to the 100 s time-out (83 replans).  Kept faces
+    make it commit to the way out below."""
+    run = generated_run(32)
     assert run.collisions == 0
     assert run.reached, run.failure
 
@@ -132,10 +137,6 @@ def test_the_robot_commits_to_a_way_round_in_generated_world_116():
     layer forgot each way's obstacles when the robot stood at the other: it shuttled 2.3 m
     between them, each way blocked in turn, until stalled (7 replans).  Unknown cells kept unknown,
     it finds the third way."""
-    robot = load_robot('mecanum')
-    case, _ = generate(*sweep(117)[116], robot.footprint)
-    run = run_scenario(Scenario(robot, case.start, [case.goal], world=case.world, nav=nav_params(robot, 'improved'),
-                                timeout_s=TIME_LIMIT_S, success_radius_m=SUCCESS_RADIUS_M, settle_after_s=0.0,
-                                params=ControllerParams(kp=(2.0, 2.0, 2.0)), stop_on_collision=True))
+    run = generated_run(116)
     assert run.collisions == 0
     assert run.reached, run.failure
