@@ -60,6 +60,20 @@ def test_the_horizon_gives_no_bend_limit_unless_asked():
     assert on.speed_profile((0.0, 0.0))[0] == want < 2.3
 
 
+def test_a_path_ended_early_keeps_its_curvature_in_step():
+    """A path cut where the footprint fits (end_at) gets the curvature of what is left (the
+    spatial_horizon node raised an IndexError on a goal in a wall: move_base_make_plan.test)."""
+    pts = straight_then_arc()
+    poses = [(x, y, 0.0) for x, y in pts]
+    horizon = SpatialHorizon(HorizonParams(lateral_accel_m_s2=1.0, feedforward=True))
+    horizon.set_path(poses, poses[-1], 0.0)
+    horizon.update((0.0, 0.0, 0.0), 0.0)
+    horizon.end_at(90)
+    assert len(horizon.curvature) == len(horizon.points) == 91
+    bend, reference = horizon.speed_profile((0.0, 0.0))
+    assert bend == math.inf and 0 < reference < math.sqrt(2.0 * 1.8)       # straight to the new end
+
+
 def test_feedforward_fills_the_p_term_up_to_the_reference_speed_towards_the_set_point():
     ctrl = PositionController(ControllerParams(kp=(0.5,) * 3, feedforward_gain=1.0, stop_time_s=0.2))
     ctrl.set_goal((0.3, 0.4, 0.0))                              # 0.5 m away: P alone 0.25 m/s

@@ -163,8 +163,7 @@ class SpatialHorizon:
         self.goal = Pose2D(*goal)
         steps = np.hypot(*np.diff(self.points, axis=0).T) if len(self.points) > 1 else np.ones(1)
         self.spacing = max(float(np.median(steps)), 1e-3)
-        self.curvature = menger_curvature(self.points, CURVATURE_SPAN_M) \
-            if self.params.lateral_accel_m_s2 > 0 else None
+        self.curvature = self._curvature()
         self.progress_index = 0
         self.subgoal = None
         self.path_time = now
@@ -262,8 +261,13 @@ class SpatialHorizon:
     def end_at(self, index):
         """End the path at its point ``index`` (the goal moves there, its yaw kept); progress is kept."""
         self.points = self.points[:index + 1]
+        self.curvature = self._curvature()
         self.goal = Pose2D(float(self.points[-1][0]), float(self.points[-1][1]), self.goal.theta)
         self.progress_index = min(self.progress_index, index)
+
+    def _curvature(self):
+        """The path's curvature for the bend limit (None without one)."""
+        return menger_curvature(self.points, CURVATURE_SPAN_M) if self.params.lateral_accel_m_s2 > 0 else None
 
     def goal_reached(self, pose):
         """Inside the xy and yaw tolerances of the goal."""
