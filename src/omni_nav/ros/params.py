@@ -93,9 +93,13 @@ def end_launch(wait_s=30.0):
     rospy.signal_shutdown('done')
 
 
-def run_node(name, factory):
-    """init_node, build the node with ``factory()``, spin; exit cleanly on errors."""
+def run_node(name, factory, compiled=False):
+    """init_node, build the node with ``factory()``, spin; exit cleanly on errors.  ``compiled``:
+    the node runs numba kernels; they are loaded first (omni_nav.ros.compiled)."""
     rospy.init_node(name)
+    if compiled:
+        from omni_nav.ros.compiled import warm_up
+        warm_up()
     try:
         factory()
     except (ParamError, ValueError, OSError) as err:

@@ -140,4 +140,4 @@ class GlobalPlannerNode:
 
 
 def main():
-    run_node('global_planner', GlobalPlannerNode)
+    run_node('global_planner', GlobalPlannerNode, compiled=True)

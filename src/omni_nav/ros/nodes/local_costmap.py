@@ -100,4 +100,4 @@ class LocalCostmapNode:
 
 
 def main():
-    run_node('local_costmap', LocalCostmapNode)
+    run_node('local_costmap', LocalCostmapNode, compiled=True)

@@ -324,4 +324,4 @@ class SimulatorNode:
 
 
 def main():
-    run_node('simulator', SimulatorNode)
+    run_node('simulator', SimulatorNode, compiled=True)

@@ -286,4 +286,4 @@ class SpatialHorizonNode:
 
 
 def main():
-    run_node('spatial_horizon', SpatialHorizonNode)
+    run_node('spatial_horizon', SpatialHorizonNode, compiled=True)

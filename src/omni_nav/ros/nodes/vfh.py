@@ -180,4 +180,4 @@ class VfhNode:
 
 
 def main():
-    run_node('vfh', VfhNode)
+    run_node('vfh', VfhNode, compiled=True)
