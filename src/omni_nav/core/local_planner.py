@@ -148,9 +148,8 @@ class LocalPlanner:
         self.stalled = self.stalled or step.stalled
         obstacle = self.obstacles.step(pose, step.subgoal, grid, 0.0)
         self.status = obstacle.status
-        bend_limit, reference = self.subgoals.horizon.speed_profile(pose)
-        self.controller.set_speed_limit(min(obstacle.speed_limit_m_s, bend_limit))
-        self.controller.set_reference_speed(reference)
+        self.controller.set_speed_limit(min(obstacle.speed_limit_m_s, step.bend_limit_m_s))
+        self.controller.set_reference_speed(step.reference_speed_m_s)
         self.controller.set_goal(obstacle.setpoint)
         self.failing = ('stalled' if self.stalled else STUCK if obstacle.status == STUCK
                         else step.replan or '')

@@ -137,12 +137,16 @@ class Planning:
 
 @dataclass(frozen=True)
 class SubgoalStep:
-    """One horizon cycle: the subgoal to publish, the replan due now (or None), and whether the
-    goal has stalled (no progress over all plans for ``stall_timeout_s``: abort it)."""
+    """One horizon cycle: the subgoal to publish, the replan due now (or None), whether the
+    goal has stalled (no progress over all plans for ``stall_timeout_s``: abort it), and the
+    speed profile for the controller (core.speed_profile: the bend limit, inf for none, and the
+    reference speed to feed forward)."""
 
     subgoal: tuple
     replan: str
     stalled: bool = False
+    bend_limit_m_s: float = math.inf
+    reference_speed_m_s: float = 0.0
 
 
 class Subgoals:
@@ -197,7 +201,7 @@ class Subgoals:
         return LineOfSight(grid, self.params.vfh, theta, self.cspace)
 
     def step(self, pose, now, grid=None, vfh_status=None):
-        """The subgoal for the robot at ``pose`` and the replan due now."""
+        """The subgoal for the robot at ``pose``, the replan due now and the speed profile."""
         los = self.line_of_sight(grid, pose[2])
         if los is not None:
             self._end_where_the_footprint_fits(los)
@@ -209,7 +213,7 @@ class Subgoals:
                                                      vfh_status in (DETOUR, STUCK))
         reason = self.horizon.replan_reason(pose, now, blocked) if now >= self.retry_at - TIME_EPS else None
         stalled = now - self.progress_time > self.params.horizon.stall_timeout_s + TIME_EPS
-        return SubgoalStep(subgoal, reason, stalled)
+        return SubgoalStep(subgoal, reason, stalled, *self.horizon.speed_profile(pose))
 
     def _end_where_the_footprint_fits(self, los):
         """A path whose end lies in the footprint's configuration-space obstacle ends instead at
@@ -364,9 +368,8 @@ class NavigationStack:
             return None
         self.last = self.obstacles.step(pose, step.subgoal, self.grid, grid_age)
         self.stuck_events += self.last.status == STUCK
-        bend_limit, reference = self.subgoals.horizon.speed_profile(pose)
-        self.controller.set_speed_limit(min(self.last.speed_limit_m_s, bend_limit))
-        self.controller.set_reference_speed(reference)
+        self.controller.set_speed_limit(min(self.last.speed_limit_m_s, step.bend_limit_m_s))
+        self.controller.set_reference_speed(step.reference_speed_m_s)
         if step.replan is not None:
             plan = self._plan(pose)
             if plan is None:

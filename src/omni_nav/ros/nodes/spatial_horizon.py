@@ -250,10 +250,10 @@ class SpatialHorizonNode:
                 pose = self.pose
                 with self.lock:
                     step = self.subgoals.step(pose, now, self.fresh_costmap(), self.vfh_status)
-                    bend_limit, reference = self.subgoals.horizon.speed_profile(pose)
                 # Before the subgoal: the controller has them when the VFH's set-point for it arrives.
-                self.bend_limit_pub.publish(Float64(data=bend_limit if math.isfinite(bend_limit) else 0.0))
-                self.reference_pub.publish(Float64(data=reference))
+                bend = step.bend_limit_m_s
+                self.bend_limit_pub.publish(Float64(data=bend if math.isfinite(bend) else 0.0))
+                self.reference_pub.publish(Float64(data=step.reference_speed_m_s))
                 stamp = rospy.Time.now()
                 self.subgoal_pub.publish(conv.pose_stamped(step.subgoal, self.frames.fixed_frame, stamp))
                 self.server.publish_feedback(MoveBaseFeedback(
