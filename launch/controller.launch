@@ -4,9 +4,11 @@
   <arg name="kp" default="" doc="override Kp on x, y and theta; empty = the robot YAML's"/>
   <arg name="pose_topic" default="pose" doc="PoseStamped pose source (mocap)"/>
   <arg name="waypoint_clicks" default="true" doc="RViz Publish Point appends waypoints"/>
+  <arg name="realtime_priority" default="0" doc="SCHED_FIFO priority of the 100 Hz loop (needs root or rtprio); 0 = normal"/>
   <node pkg="omni_nav" type="pid_controller" name="pid_controller" output="screen">
     <param name="robot" value="$(arg robot)"/>
     <param name="clicked_point_waypoints" value="$(arg waypoint_clicks)"/>
+    <param name="realtime_priority" value="$(arg realtime_priority)"/>
     <remap from="pose" to="$(arg pose_topic)"/>
     <remap from="speed_limit" to="vfh/speed_limit"/>
     <remap from="bend_speed_limit" to="spatial_horizon/bend_speed_limit"/>

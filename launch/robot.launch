@@ -2,6 +2,7 @@
      roslaunch omni_nav robot.launch robot:=mecanum map_file:=/path/to/lab.yaml
      Pair it with vrpn_client_ros (OptiTrack) for pose_topic and ydlidar_ros_driver for scan_topic. -->
 <launch>
+  <arg name="realtime_priority" default="0" doc="SCHED_FIFO priority of pid_controller's 100 Hz loop (needs root or rtprio); 0 = normal scheduling"/>
   <arg name="robot" default="omni" doc="omni | mecanum"/>
   <arg name="map_file" default="$(find omni_nav)/maps/arena.yaml" doc="map_server YAML of the lab"/>
   <arg name="pose_topic" default="/vrpn_client_node/$(arg robot)/pose" doc="mocap PoseStamped (OptiTrack)"/>
@@ -43,6 +44,7 @@
   <include unless="$(eval navigation and planner == 'plugin')" file="$(find omni_nav)/launch/controller.launch">
     <arg name="robot" value="$(arg robot)"/>
     <arg name="pose_topic" value="$(arg pose_topic)"/>
+    <arg name="realtime_priority" value="$(arg realtime_priority)"/>
   </include>
 
   <include if="$(arg navigation)" file="$(find omni_nav)/launch/navigation.launch">

@@ -1,6 +1,7 @@
 <!-- omni_nav on the embedded simulator: no hardware needed.
      roslaunch omni_nav sim.launch robot:=mecanum rviz:=true -->
 <launch>
+  <arg name="realtime_priority" default="0" doc="SCHED_FIFO priority of pid_controller's 100 Hz loop (needs root or rtprio); 0 = normal scheduling"/>
   <arg name="robot" default="omni" doc="omni | mecanum (cfg/robots/NAME.yaml)"/>
   <arg name="world" default="arena" doc="maps/world_NAME.yaml: arena | single_obstacle | u_shape | s_shape"/>
   <arg name="world_file" default="$(find omni_nav)/maps/world_$(arg world).yaml" doc="or any world YAML"/>
@@ -59,6 +60,7 @@
     <arg name="robot" value="$(arg robot)"/>
     <arg name="kp" value="$(arg kp)"/>
     <arg name="waypoint_clicks" value="$(arg waypoint_clicks)"/>
+    <arg name="realtime_priority" value="$(arg realtime_priority)"/>
   </include>
 
   <include if="$(arg navigation)" file="$(find omni_nav)/launch/navigation.launch">

@@ -17,6 +17,8 @@ delay; core.pose_watchdog), and the robot drives again with the next fresh pose.
 | ~clicked_point_waypoints | true | RViz "Publish Point" appends a waypoint (the thesis's joystick) |
 | ~trajectory_length | 600 | poses kept in ``~trajectory`` (sampled at 5 Hz) |
 | ~speed_limit_timeout | 0.5 | a ``speed_limit``, ``bend_speed_limit``, ``reference_speed`` older is void [s] |
+| ~switch_interval | 0.0005 | the interpreter hands its lock to the control thread after this long [s] (ros.realtime) |
+| ~realtime_priority | 0 | SCHED_FIFO priority of the control thread, 0 = normal scheduling (needs root or rtprio) |
 | kp_x ... switch_distance_m | cfg/PositionController.cfg | dynamic_reconfigure, see README |
 
 Topics: subscribes ``setpoint`` (PoseStamped), ``speed_limit`` (std_msgs/Float64
@@ -49,6 +51,7 @@ from omni_nav.core.position_controller import (AXES, MOVING, ControllerParams, P
 from omni_nav.core.robot import load_robot
 from omni_nav.ros import conversions as conv
 from omni_nav.ros.params import ParamError, get_float, run_node, shutting_down
+from omni_nav.ros.realtime import make_thread_realtime, synchronous_publisher, tighten_switch_interval
 from omni_nav.ros.waiting import Ticker
 
 STALE = 'stale_pose'
@@ -76,6 +79,8 @@ class PidControllerNode:
         self.bend_limit = (math.inf, -math.inf)
         self.reference_speed = (0.0, -math.inf)
         rate = get_float('rate', 100.0, minimum=1.0, maximum=1000.0)
+        tighten_switch_interval(get_float('switch_interval', 0.0005, minimum=1e-5, maximum=0.005))
+        self.realtime_priority = int(get_float('realtime_priority', 0, minimum=0, maximum=99))
         if not 1.0 / rate < self.pose_timeout:
             raise ParamError('~pose_timeout (%g s) must be longer than the control period (%g s)'
                              % (self.pose_timeout, 1.0 / rate))
@@ -86,7 +91,8 @@ class PidControllerNode:
         self.last_tick = None
         self.status = None
         self.controller = PositionController(ControllerParams(kp=robot.kp, ki=robot.ki, kd=robot.kd))
-        self.cmd_pub = rospy.Publisher('cmd_vel', conv.Twist, queue_size=10, tcp_nodelay=True)
+        # Written from the control thread itself: no queue thread between the tick and the socket.
+        self.cmd_pub = synchronous_publisher('cmd_vel', conv.Twist, tcp_nodelay=True)
         self.status_pub = rospy.Publisher('~status', String, queue_size=1, latch=True)
         self.target_pub = rospy.Publisher('~target', PoseStamped, queue_size=10, latch=True)
         self.target = None
@@ -134,6 +140,9 @@ class PidControllerNode:
     def control_loop(self):
         """The control timer of section 5.1.2, ticking at multiples of the period (ROS time), in
         phase with the simulator's clock and the headless runner."""
+        refused = make_thread_realtime(self.realtime_priority)
+        if refused:
+            rospy.logwarn('pid_controller: ~realtime_priority %d refused: %s', self.realtime_priority, refused)
         ticker = Ticker(self.period)
         while not rospy.is_shutdown():
             try:
