@@ -82,3 +82,17 @@ def integrate_twist(pose, twist_body, dt):
     sx = (math.sin(th + wz * dt) - math.sin(th)) / wz
     cx = (math.cos(th + wz * dt) - math.cos(th)) / wz
     return Pose2D(x + vx * sx + vy * cx, y - vx * cx + vy * sx, wrap_angle(th + wz * dt))
+
+
+def polygon_mask(xs, ys, points):
+    """Even-odd point-in-polygon test of ``points`` (the vertices), vectorised over the arrays
+    ``xs``, ``ys``: a boolean array of their shape."""
+    inside = np.zeros(xs.shape, dtype=bool)
+    n = len(points)
+    for i in range(n):
+        (x1, y1), (x2, y2) = points[i], points[(i + 1) % n]
+        crosses = (y1 > ys) != (y2 > ys)
+        with np.errstate(divide='ignore', invalid='ignore'):
+            x_cross = x1 + (ys - y1) * (x2 - x1) / (y2 - y1)
+        inside ^= crosses & (xs < x_cross)
+    return inside

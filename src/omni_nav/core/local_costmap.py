@@ -12,12 +12,17 @@ With a static map (``set_static``, costmap_2d's static layer) its occupied
 cells are lethal in the window too, whatever the scans say: a mapped wall
 closer than the lidar's range_min, or a thin one that grazing beams clear,
 does not vanish from under the VFH.
+
+A ``robots`` layer (``set_robots``, beyond the thesis: issue "two robots at
+once") stamps other robots' footprints lethal where motion capture places
+them, optionally swept along their velocity, before the lidar has seen them.
 """
 from dataclasses import dataclass, replace
 
 import numpy as np
 
 from omni_nav.core import costmap as cm
+from omni_nav.core.geometry import polygon_mask
 from omni_nav.core.grid_map import GridMap, cell_index
 from omni_nav.core.raytrace import clear_rays
 
@@ -36,6 +41,8 @@ class LocalCostmapParams:
     raytrace_range_m: float = 6.0
     decay_time_s: float = 0.0          # 0: obstacles stay until a beam clears them
     track_unknown: bool = False        # never-seen cells: -1 (True) or free (False)
+    robots_horizon_s: float = 0.6      # robots layer: footprints swept this far along their velocity
+    robots_sweep_step_s: float = 0.2   # ... one footprint every this many seconds
 
     def validate(self):
         for name in ('width_m', 'height_m', 'resolution', 'obstacle_range_m', 'raytrace_range_m'):
@@ -45,6 +52,8 @@ class LocalCostmapParams:
             raise ValueError('inflation_radius_m must be >= inscribed_radius_m')
         if self.decay_time_s < 0:
             raise ValueError('decay_time_s must be >= 0')
+        if self.robots_horizon_s < 0 or not self.robots_sweep_step_s > 0:
+            raise ValueError('robots_horizon_s must be >= 0 and robots_sweep_step_s > 0')
         return self
 
     def with_values(self, **changes):
@@ -67,11 +76,36 @@ class LocalCostmap:
         self._grid = None
         self.static_map = None
         self._static = (None, None)         # (window origin, static lethal mask in the window)
+        self.robots = []                    # [(footprint, (x, y, theta), (vx, vy))] in the map
 
     def set_static(self, grid, occupied_threshold=cm.MAP_OCCUPIED):
         """Use ``grid`` (GridMap, OccupancyGrid values) as the static layer; None removes it."""
         self.static_map = None if grid is None else (grid, occupied_threshold)
         self._static = (None, None)
+
+    def set_robots(self, robots):
+        """The robots layer: ``[(footprint vertices, pose (x, y, theta), velocity (vx, vy))]`` of the
+        other robots in the map frame, stamped at the next ``update``; [] clears it."""
+        self.robots = list(robots)
+
+    def _robots_window(self):
+        """Cells of the window covered by the other robots' footprints, each at its pose and every
+        ``robots_sweep_step_s`` along its velocity up to ``robots_horizon_s``; None without robots."""
+        if not self.robots:
+            return None
+        p = self.params
+        xs = self.origin[0] + (np.arange(self.cols) + 0.5) * p.resolution
+        ys = self.origin[1] + (np.arange(self.rows) + 0.5) * p.resolution
+        gx, gy = np.meshgrid(xs, ys)
+        mask = np.zeros((self.rows, self.cols), dtype=bool)
+        steps = np.arange(0.0, p.robots_horizon_s + 1e-9, p.robots_sweep_step_s)
+        for footprint, (x, y, theta), (vx, vy) in self.robots:
+            pts = np.asarray(footprint, dtype=float)
+            c, s = np.cos(theta), np.sin(theta)
+            local = np.stack([c * pts[:, 0] - s * pts[:, 1], s * pts[:, 0] + c * pts[:, 1]], axis=1)
+            for dt in steps:
+                mask |= polygon_mask(gx, gy, local + (x + vx * dt, y + vy * dt))
+        return mask
 
     def _static_window(self):
         """The static map's occupied cells sampled at the window's cell centres (cached per origin)."""
@@ -130,8 +164,10 @@ class LocalCostmap:
         if p.decay_time_s > 0:
             self.obstacle &= (now - self.last_seen) <= p.decay_time_s
         unknown = ~self.known if p.track_unknown else np.zeros_like(self.known)
-        static = self._static_window()
-        lethal = self.obstacle if static is None else self.obstacle | static
+        lethal = self.obstacle
+        for layer in (self._static_window(), self._robots_window()):
+            if layer is not None:
+                lethal = lethal | layer
         self.costs = cm.inflate(lethal, unknown, res, p.inscribed_radius_m,
                                 p.inflation_radius_m, p.cost_scaling_factor)
         self._grid = None

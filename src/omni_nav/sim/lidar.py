@@ -50,8 +50,9 @@ class Lidar:
         self.padded_width = padded.shape[1]
         self.occupied_flat = padded.ravel()
 
-    def scan(self, laser_pose):
-        """Ranges [m] for the laser at (x, y, yaw) in the map frame."""
+    def scan(self, laser_pose, shapes=()):
+        """Ranges [m] for the laser at (x, y, yaw) in the map frame; ``shapes``: what moves
+        (sim.moving.Shape: other robots, moving obstacles), intersected exactly."""
         x, y, yaw = laser_pose
         c, s = math.cos(yaw), math.sin(yaw)
         dir_x = c * self.cos - s * self.sin
@@ -61,6 +62,8 @@ class Lidar:
         ox, oy = (x - truth.origin[0]) * inv, (y - truth.origin[1]) * inv
         ranges = _march(ox, oy, dir_x, dir_y, self.distances * inv, self.distances - self.step / 2.0,
                         self.occupied_flat, self.padded_width)
+        for shape in shapes:
+            ranges = np.minimum(ranges, shape.ray_ranges(x, y, dir_x, dir_y))
         if self.spec.noise_std > 0:
             ranges = ranges + self.rng.normal(0.0, self.spec.noise_std, ranges.shape)
         ranges[ranges > self.spec.range_max] = np.inf

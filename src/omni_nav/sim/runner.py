@@ -20,6 +20,7 @@ from omni_nav.core.navigation import NavigationStack, NavParams
 from omni_nav.core.pose_watchdog import PoseWatchdog
 from omni_nav.core.position_controller import REACHED, ControllerParams, PositionController
 from omni_nav.sim.faults import DelayLine, Faults
+from omni_nav.sim.moving import Scene
 from omni_nav.sim.simulation import Simulation
 
 CONTROL_RATE_HZ = 100.0
@@ -69,6 +70,8 @@ class RunResult:
     replans: int = 0
     stuck_events: int = 0
     failure: str = ''
+    contacts: list = field(default_factory=list)      # sim.simulation.Contact, in order
+    min_separation: dict = field(default_factory=dict)  # other robot -> least distance [m]
 
     @property
     def success(self):
@@ -109,6 +112,7 @@ class _Host:
         self.goal = tuple(scenario.waypoints[-1])
         self.pose = None
         self.pose_time = -math.inf
+        self.pose_stamp = -math.inf
         self.nav = scenario.nav
         self.watchdog = PoseWatchdog(scenario.controller_params().pose_timeout_s, 1.0 / CONTROL_RATE_HZ)
         if self.nav is None:
@@ -127,7 +131,7 @@ class _Host:
         return self.stack is not None and self.stack.aborted
 
     def on_pose(self, pose, stamp, now):
-        self.pose, self.pose_time = pose, now
+        self.pose, self.pose_time, self.pose_stamp = pose, now, stamp
         self.watchdog.note(stamp, now)
 
     def on_scan(self, ranges, laser_pose, stamp, spec, now):
@@ -169,70 +173,124 @@ class _Host:
 
 def run_scenario(scenario):
     """Run ``scenario`` until the goal (plus settling), a failure or the time-out."""
-    sim = Simulation(scenario.robot, scenario.start, scenario.world, faults=scenario.faults,
-                     seed=scenario.seed)
-    host = _Host(scenario)
-    delay = DelayLine(scenario.faults.latency_s)
-    spec = sim.lidar.spec if sim.lidar is not None else None
-    periods = {'mocap': 1.0 / MOCAP_RATE_HZ, 'control': 1.0 / CONTROL_RATE_HZ, 'nav': 1.0 / NAV_RATE_HZ}
-    if spec is not None:
-        periods['scan'] = 1.0 / spec.rate_hz
-    # (time, priority, name, tick); tick k of each stream at k * period, as the ROS simulator's
+    return run_team([scenario])[0]
+
+
+class _Member:
+    """One robot of a team run: its simulation, its stack's host and what is recorded."""
+
+    def __init__(self, scenario, name, scene):
+        self.s = scenario
+        self.sim = Simulation(scenario.robot, scenario.start, scenario.world, faults=scenario.faults,
+                              seed=scenario.seed, scene=scene, name=name)
+        self.host = _Host(scenario)
+        self.delay = DelayLine(scenario.faults.latency_s)
+        self.cmd = np.zeros(3)
+        self.end = scenario.goal_time_s + scenario.timeout_s
+        self.ts, self.poses, self.cmds, self.wp_times = [], [], [], []
+        self.reached_at = None
+        self.last_index = 0
+        self.velocity = (0.0, 0.0)     # of the last two received poses (the robots layer)
+
+    def finish(self, t):
+        self.end = min(self.end, t + self.s.settle_after_s)
+
+    def result(self):
+        sim = self.sim
+        return RunResult(np.array(self.ts), np.array(self.poses), np.array(self.cmds), self.reached_at is not None,
+                         self.reached_at if self.reached_at is not None else math.nan, sim.collisions,
+                         sim.min_clearance, self.wp_times, contacts=list(sim.contacts),
+                         min_separation=dict(sim.min_separation), **self.host.result_fields())
+
+
+def run_team(scenarios, names=None, cooperative=False):
+    """Run several robots at once in the first scenario's world, each with its own stack and
+    scenario (start, goal, faults, seed), until each has reached its goal (plus settling),
+    failed or timed out; one RunResult per robot.  The robots see each other with their lidar
+    and touch each other (sim.moving.Scene), and the world's moving obstacles move.
+    ``cooperative``: each robot's local costmap also stamps the other robots' footprints where
+    their mocap poses put them, swept along their velocity (the robots layer, beyond the thesis).
+
+    The events of every robot share one clock; at equal times the sensors come first, then the
+    controllers, then the horizons (robot by robot within each), as in the single-robot run.
+    """
+    names = list(names or ['robot_%d' % i for i in range(len(scenarios))]) if len(scenarios) > 1 \
+        else list(names or ['robot'])
+    world = scenarios[0].world
+    scene = Scene(getattr(world, 'moving', ()) if world is not None else ())
+    team = [_Member(s, name, scene) for s, name in zip(scenarios, names)]
+    # (time, priority, robot, name, tick); tick k of each stream at k * period, as the ROS simulator's
     # sensors and the nodes' ticks.  At equal times the sensors come first, and the controller
     # ticks before the horizon: in the ROS graph a set-point made at a tick reaches the
     # controller (which ticks at that instant too) for its next tick.
     priority = {'mocap': 0, 'scan': 1, 'control': 2, 'nav': 3}
-    events = [(0.0, priority[name], name, 0) for name in periods]
+    periods = []
+    events = []
+    for i, member in enumerate(team):
+        spec = member.sim.lidar.spec if member.sim.lidar is not None else None
+        period = {'mocap': 1.0 / MOCAP_RATE_HZ, 'control': 1.0 / CONTROL_RATE_HZ, 'nav': 1.0 / NAV_RATE_HZ}
+        if spec is not None:
+            period['scan'] = 1.0 / spec.rate_hz
+        periods.append(period)
+        events += [(0.0, priority[name], i, name, 0) for name in period]
     heapq.heapify(events)
-    cmd = np.zeros(3)
     t = 0.0
-    t_goal = scenario.goal_time_s
-    end = t_goal + scenario.timeout_s
-    ts, poses, cmds, wp_times = [], [], [], []
-    reached_at = None
-    last_index = 0
     while events:
-        t_ev, prio, name, tick = heapq.heappop(events)
-        if t_ev > end:
+        t_ev, prio, i, name, tick = heapq.heappop(events)
+        if t_ev > max(m.end for m in team):
             break
-        sim.advance(cmd, t_ev - t)
+        for member in team:
+            member.sim.advance(member.cmd, t_ev - t)
         t = t_ev
-        heapq.heappush(events, ((tick + 1) * periods[name], prio, name, tick + 1))
-        if name == 'mocap':
-            if sim.check_collision() and scenario.stop_on_collision:
-                end = t
-            measured = sim.mocap(t)
-            if measured is not None:
-                delay.push(t, ('pose', measured))
-            ts.append(t)
-            poses.append(sim.pose)
-            cmds.append(cmd.copy())
-            if scenario.success_radius_m is not None and reached_at is None and \
-                    math.dist(sim.pose[:2], host.goal[:2]) <= scenario.success_radius_m:
-                reached_at = t - t_goal
-                end = min(end, t + scenario.settle_after_s)
-        elif name == 'scan':
-            ranges = sim.scan()
-            if ranges is not None:
-                delay.push(t, ('scan', (ranges, sim.laser_pose())))
-        for captured, (kind, item) in delay.pop_ready(t):
-            if kind == 'pose':
-                host.on_pose(item, captured, t)
-            else:
-                host.on_scan(item[0], item[1], captured, spec, t)
-        if name == 'nav':
-            host.on_nav_tick(t)
-            if host.aborted:
-                end = t
-        elif name == 'control':
-            cmd, out = host.on_control_tick(t, periods['control'])
-            if out is not None and out.waypoint_index != last_index and host.nav is None:
-                wp_times.append(t)
-                last_index = out.waypoint_index
-            if scenario.success_radius_m is None and reached_at is None and host.at_goal(out):
-                reached_at = t - t_goal
-                wp_times.append(t)
-                end = min(end, t + scenario.settle_after_s)
-    return RunResult(np.array(ts), np.array(poses), np.array(cmds), reached_at is not None,
-                     reached_at if reached_at is not None else math.nan, sim.collisions,
-                     sim.min_clearance, wp_times, **host.result_fields())
+        scene.set_time(t)
+        heapq.heappush(events, ((tick + 1) * periods[i][name], prio, i, name, tick + 1))
+        _step(team, i, name, t, periods[i], cooperative)
+    return [m.result() for m in team]
+
+
+def _step(team, i, name, t, periods, cooperative):
+    """Robot ``i``'s event ``name`` at ``t``."""
+    m = team[i]
+    sim, host, s = m.sim, m.host, m.s
+    recording = t <= m.end
+    if name == 'mocap':
+        if sim.check_collision() and s.stop_on_collision:
+            m.end = min(m.end, t)
+        measured = sim.mocap(t)
+        if measured is not None:
+            m.delay.push(t, ('pose', measured))
+        if recording:
+            m.ts.append(t)
+            m.poses.append(sim.pose)
+            m.cmds.append(m.cmd.copy())
+        if s.success_radius_m is not None and m.reached_at is None and \
+                math.dist(sim.pose[:2], host.goal[:2]) <= s.success_radius_m:
+            m.reached_at = t - s.goal_time_s
+            m.finish(t)
+    elif name == 'scan':
+        ranges = sim.scan()
+        if ranges is not None:
+            m.delay.push(t, ('scan', (ranges, sim.laser_pose())))
+    for captured, (kind, item) in m.delay.pop_ready(t):
+        if kind == 'pose':
+            if host.pose is not None and captured > host.pose_stamp:
+                m.velocity = tuple((np.subtract(item[:2], host.pose[:2]) / (captured - host.pose_stamp)).tolist())
+            host.on_pose(item, captured, t)
+        else:
+            if cooperative and host.stack is not None:
+                host.costmap.set_robots([(o.sim.robot.footprint, o.host.pose, o.velocity) for o in team
+                                         if o is not m and o.host.pose is not None])
+            host.on_scan(item[0], item[1], captured, sim.lidar.spec, t)
+    if name == 'nav':
+        host.on_nav_tick(t)
+        if host.aborted:
+            m.end = min(m.end, t)
+    elif name == 'control':
+        m.cmd, out = host.on_control_tick(t, periods['control'])
+        if out is not None and out.waypoint_index != m.last_index and host.nav is None:
+            m.wp_times.append(t)
+            m.last_index = out.waypoint_index
+        if s.success_radius_m is None and m.reached_at is None and host.at_goal(out):
+            m.reached_at = t - s.goal_time_s
+            m.wp_times.append(t)
+            m.finish(t)

@@ -1,25 +1,47 @@
 """One simulated robot in a world: plant, mocap, lidar, collision tracking.
 
 Shared by the ROS simulator node and the headless runner so both see the
-same physics and sensors; the caller drives time.
+same physics and sensors; the caller drives time.  With a
+:class:`omni_nav.sim.moving.Scene` the robot shares the world with moving
+obstacles and other robots: its lidar sees them and its collision check
+reports each contact (:class:`Contact`).
 """
 import math
+from dataclasses import dataclass
 
 import numpy as np
 
 from omni_nav.core.geometry import Pose2D
 from omni_nav.sim.faults import Faults
 from omni_nav.sim.lidar import Lidar, LidarSpec
+from omni_nav.sim.moving import Scene, placed_polygon
 from omni_nav.sim.plant import BlackBoxPlant
 from omni_nav.sim.world import footprint_contact
 
+STATIC = 'static'              # the other party of a contact with the world's fixed obstacles
+MOVING_SPEED_M_S = 0.05        # a robot slower than this at a contact was standing
+
+
+@dataclass(frozen=True)
+class Contact:
+    """The start of a contact: with ``other`` (STATIC, a moving obstacle's or a robot's name) at
+    ``t``; ``robot_moving``: this robot drove into it (else it was hit while standing)."""
+
+    t: float
+    other: str
+    robot_moving: bool
+
 
 class Simulation:
-    """Black-box plant of ``robot`` in ``world`` (None: free space, no lidar)."""
+    """Black-box plant of ``robot`` in ``world`` (None: free space, no lidar), named ``name`` in
+    a shared ``scene`` (default: its own, with the world's moving obstacles)."""
 
     def __init__(self, robot, start, world=None, lidar_spec=LidarSpec(), faults=Faults(), seed=0,
-                 plant=None):
+                 plant=None, scene=None, name='robot'):
         self.robot = robot
+        self.name = name
+        self.scene = scene if scene is not None else Scene(getattr(world, 'moving', ()))
+        self.scene.add_robot(name, self)
         self.world = world
         self.faults = faults.validate()
         self.rng = np.random.default_rng(seed)
@@ -29,6 +51,9 @@ class Simulation:
         self.in_collision = False
         self.collisions = 0
         self.min_clearance = math.inf
+        self.touching = set()          # the others in contact now
+        self.contacts = []             # every Contact, in order
+        self.min_separation = {}       # other robot's name -> least footprint distance [m]
 
     @property
     def pose(self):
@@ -43,15 +68,31 @@ class Simulation:
         return self.plant.step(cmd_body, dt)
 
     def check_collision(self):
-        """Update the collision state at the true pose; True on a new collision."""
-        if self.world is None:
-            return False
-        hit, clearance = footprint_contact(self.world, self.robot.footprint, self.pose)
-        new = hit and not self.in_collision
-        self.in_collision = hit
-        self.collisions += int(new)
-        self.min_clearance = min(self.min_clearance, clearance)
-        return new
+        """Update the collision state at the true pose (and the scene's time); True on a new
+        contact.  ``min_clearance`` covers everything, ``min_separation`` each other robot."""
+        touching = set()
+        if self.world is not None:
+            hit, clearance = footprint_contact(self.world, self.robot.footprint, self.pose)
+            self.min_clearance = min(self.min_clearance, clearance)
+            if hit:
+                touching.add(STATIC)
+        if self.scene:
+            polygon = placed_polygon(self.robot.footprint, self.pose)
+            for other, shape in self.scene.shapes(exclude=self.name):
+                distance = shape.distance_to(polygon)
+                self.min_clearance = min(self.min_clearance, distance)
+                if other in self.scene.robots:
+                    self.min_separation[other] = min(self.min_separation.get(other, math.inf), distance)
+                if distance <= 0.0:
+                    touching.add(other)
+        new = touching - self.touching
+        if new:
+            moving = math.hypot(*self.plant.velocity_body[:2]) >= MOVING_SPEED_M_S
+            self.contacts += [Contact(self.scene.t, other, moving) for other in sorted(new)]
+        self.touching = touching
+        self.in_collision = bool(touching)
+        self.collisions += len(new)
+        return bool(new)
 
     def mocap(self, t):
         """Mocap sample at time ``t`` (noise applied), or None if it is lost."""
@@ -70,4 +111,5 @@ class Simulation:
         """One lidar scan (ranges) at the true pose, or None if lost or no world."""
         if self.lidar is None or self.faults.scan_lost(self.rng):
             return None
-        return self.lidar.scan(self.laser_pose())
+        shapes = [shape for _name, shape in self.scene.shapes(exclude=self.name)] if self.scene else ()
+        return self.lidar.scan(self.laser_pose(), shapes)

@@ -16,24 +16,13 @@ import numpy as np
 from scipy import ndimage
 
 from omni_nav.core import costmap as cm
+from omni_nav.core.geometry import polygon_mask
 from omni_nav.core.grid_map import GridMap, MapLoadError, load_map_yaml, read_yaml
+from omni_nav.sim.moving import moving_obstacle_from_dict
 
 
 class WorldError(ValueError):
     """A world file cannot be used; the message names the file and problem."""
-
-
-def _polygon_mask(xs, ys, points):
-    """Even-odd point-in-polygon test, vectorised over the point arrays."""
-    inside = np.zeros(xs.shape, dtype=bool)
-    n = len(points)
-    for i in range(n):
-        (x1, y1), (x2, y2) = points[i], points[(i + 1) % n]
-        crosses = (y1 > ys) != (y2 > ys)
-        with np.errstate(divide='ignore', invalid='ignore'):
-            x_cross = x1 + (ys - y1) * (x2 - x1) / (y2 - y1)
-        inside ^= crosses & (xs < x_cross)
-    return inside
 
 
 def rectangle_points(center, size, yaw=0.0):
@@ -57,7 +46,7 @@ class Obstacle:
         """Boolean array: which (xs, ys) points lie inside the obstacle."""
         if self.kind == 'circle':
             return (xs - self.center[0]) ** 2 + (ys - self.center[1]) ** 2 <= self.radius ** 2
-        return _polygon_mask(xs, ys, self.points)
+        return polygon_mask(xs, ys, self.points)
 
 
 def obstacle_from_dict(spec):
@@ -81,10 +70,11 @@ class World:
     """Static map + unmapped obstacles, with the truth grid used by sensors."""
 
     def __init__(self, static_map, obstacles=(), sim_resolution=None, name='world',
-                 start=None, goal=None, extra_occupied=None):
+                 start=None, goal=None, extra_occupied=None, moving=()):
         self.name = name
         self.static_map = static_map
         self.obstacles = list(obstacles)
+        self.moving = list(moving)          # sim.moving.MovingObstacle: never in the truth grid
         self.start, self.goal = start, goal
         res = sim_resolution or static_map.resolution
         factor = max(1, int(round(static_map.resolution / res)))
@@ -131,7 +121,7 @@ def _local_samples(footprint, spacing):
     xmin, ymin = pts.min(axis=0)
     xmax, ymax = pts.max(axis=0)
     gx, gy = np.meshgrid(np.arange(xmin, xmax + 1e-9, spacing), np.arange(ymin, ymax + 1e-9, spacing))
-    inner = _polygon_mask(gx, gy, [tuple(p) for p in pts])
+    inner = polygon_mask(gx, gy, [tuple(p) for p in pts])
     boundary = _boundary(pts, spacing)
     every = np.concatenate([np.stack([gx[inner], gy[inner]], axis=1), boundary])
     every.flags.writeable = boundary.flags.writeable = False
@@ -205,14 +195,21 @@ def world_clearance(world, footprint, pose):
 def load_world(path, sim_resolution=None):
     """Load a world YAML: ``map`` (map_server YAML, relative path) and ``obstacles``;
     or ``barn: INDEX`` for a BARN world (:func:`omni_nav.sim.barn.load_barn`, data folder
-    ``barn_dir`` in the file or the default of :func:`omni_nav.sim.barn.barn_dir`)."""
+    ``barn_dir`` in the file or the default of :func:`omni_nav.sim.barn.barn_dir`); either with
+    ``moving_obstacles`` (:func:`omni_nav.sim.moving.moving_obstacle_from_dict`)."""
     spec = read_yaml(path, 'world file', WorldError) or {}
+    try:
+        moving = [moving_obstacle_from_dict(m, i) for i, m in enumerate(spec.get('moving_obstacles') or [])]
+    except (TypeError, ValueError, AttributeError) as err:
+        raise WorldError('world file %s: %s' % (path, err)) from None
     if 'barn' in spec:
         from omni_nav.sim.barn import load_barn      # barn builds on World: imported here, not above
         try:
-            return load_barn(int(spec['barn']), spec.get('barn_dir')).world
+            world = load_barn(int(spec['barn']), spec.get('barn_dir')).world
         except (OSError, ValueError) as err:
             raise WorldError('world file %s: BARN world %r: %s' % (path, spec['barn'], err)) from None
+        world.moving = moving
+        return world
     if 'map' not in spec:
         raise WorldError('world file %s lacks key: map (or barn)' % path)
     map_path = os.path.join(os.path.dirname(os.path.abspath(path)), spec['map'])
@@ -224,4 +221,4 @@ def load_world(path, sim_resolution=None):
     start = tuple(map(float, spec['start'])) if 'start' in spec else None
     goal = tuple(map(float, spec['goal'])) if 'goal' in spec else None
     name = os.path.splitext(os.path.basename(path))[0]
-    return World(static_map, obstacles, sim_resolution, name=name, start=start, goal=goal)
+    return World(static_map, obstacles, sim_resolution, name=name, start=start, goal=goal, moving=moving)
