@@ -12,6 +12,10 @@
   <arg name="pose_topic" default="pose" doc="PoseStamped pose source"/>
   <arg name="kp" default="" doc="planner:=plugin: the plugin's Kp (x, y, theta); empty = the robot YAML's"/>
   <arg name="scan_topic" default="scan" doc="LaserScan for the local costmap"/>
+  <arg name="frame_prefix" default="" doc="prefix of the robot's frames, e.g. 'omni/' (several robots)"/>
+  <arg name="map_topic" default="map" doc="the static map (/map when the stack runs in a namespace)"/>
+  <arg name="simple_goal_topic" default="/move_base_simple/goal" doc="RViz 2D Nav Goal topic of this robot"/>
+  <arg name="other_robots" default="[]" doc="robots layer of the local costmap: '[{pose_topic: T, robot: omni}, ...]'"/>
 
   <group if="$(eval planner == 'embedded')">
     <node pkg="omni_nav" type="global_planner" name="global_planner" output="screen">
@@ -19,11 +23,15 @@
       <param name="preset" value="$(arg vfh)"/>
       <param if="$(eval footprint_padding != '')" name="footprint_padding" value="$(arg footprint_padding)"/>
       <remap from="pose" to="$(arg pose_topic)"/>
+      <remap from="map" to="$(arg map_topic)"/>
     </node>
     <node pkg="omni_nav" type="local_costmap" name="local_costmap" output="screen">
       <param name="robot" value="$(arg robot)"/>
       <param name="preset" value="$(arg vfh)"/>
+      <param name="base_frame" value="$(arg frame_prefix)base_link"/>
+      <rosparam param="other_robots" subst_value="true">$(arg other_robots)</rosparam>
       <remap from="scan" to="$(arg scan_topic)"/>
+      <remap from="map" to="$(arg map_topic)"/>
     </node>
   </group>
 
@@ -57,6 +65,7 @@
       <param name="preset" value="$(arg vfh)"/>
       <param if="$(eval footprint_padding != '')" name="footprint_padding" value="$(arg footprint_padding)"/>
       <param if="$(eval planner == 'move_base')" name="make_plan_service" value="planner/move_base/make_plan"/>
+      <param name="simple_goal_topic" value="$(arg simple_goal_topic)"/>
       <remap if="$(eval planner == 'move_base')" from="local_costmap" to="planner/move_base/local_costmap/costmap"/>
       <remap from="pose" to="$(arg pose_topic)"/>
     </node>

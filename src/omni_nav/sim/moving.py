@@ -123,8 +123,8 @@ def placed_polygon(footprint, pose):
 class MovingObstacle:
     """A disc (``radius``) or a box (``size`` = length along the travel, width) that moves along
     ``waypoints`` at ``speed`` [m/s]: ``loop`` (back to the first waypoint and round again) or
-    ``bounce`` (back and forth).  ``delay_s``: it waits at the first waypoint this long.  A box
-    turns with its direction of travel."""
+    ``bounce`` (back and forth).  ``delay_s``: it waits at the first waypoint this long
+    (negative: it starts that long along its route).  A box turns with its direction of travel."""
 
     name: str
     waypoints: tuple
@@ -161,7 +161,7 @@ class MovingObstacle:
         if total <= 0 or self.speed == 0:
             heading = math.atan2(steps[0, 1], steps[0, 0]) if total > 0 else 0.0
             return (float(route[0, 0]), float(route[0, 1]), heading)
-        s = (max(0.0, t - self.delay_s) * self.speed) % total
+        s = (max(0.0, t - self.delay_s) * self.speed) % total     # way along the route
         k = int(np.searchsorted(np.cumsum(lengths), s, side='right'))
         k = min(k, len(lengths) - 1)
         while lengths[k] == 0:                # a repeated waypoint: the next segment that moves

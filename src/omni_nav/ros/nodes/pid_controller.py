@@ -15,6 +15,7 @@ delay; core.pose_watchdog), and the robot drives again with the next fresh pose.
 | ~pose_timeout | 0.05 | the zero command is out by this long after the newest pose (stamp + transport delay) [s] |
 | ~frame_id | map | frame of poses and set-points (empty set-point frame = this) |
 | ~clicked_point_waypoints | true | RViz "Publish Point" appends a waypoint (the thesis's joystick) |
+| ~clicked_point_topic | /clicked_point | where those points come from (a robot's own topic when several share RViz) |
 | ~trajectory_length | 600 | poses kept in ``~trajectory`` (sampled at 5 Hz) |
 | ~speed_limit_timeout | 0.5 | a ``speed_limit``, ``bend_speed_limit``, ``reference_speed`` older is void [s] |
 | ~switch_interval | 0.0005 | the interpreter hands its lock to the control thread after this long [s] (ros.realtime) |
@@ -25,7 +26,7 @@ Topics: subscribes ``setpoint`` (PoseStamped), ``speed_limit`` (std_msgs/Float64
 [m/s], the VFH's clearance limit; 0 = none), ``bend_speed_limit`` and ``reference_speed``
 (Float64 [m/s], spatial_horizon's speed profile: a limit for the bends ahead, 0 = none, and
 the speed fed forward towards the set-point), ``waypoints`` (nav_msgs/Path),
-``/clicked_point`` (PointStamped), ``pose`` (PoseStamped) and, with ``~use_odom``,
+``~clicked_point_topic`` (PointStamped), ``pose`` (PoseStamped) and, with ``~use_odom``,
 ``odom`` (Odometry); publishes ``footprint`` (PolygonStamped in
 base_link, 5 Hz) and ``~trajectory`` (Path, the pose history);
 publishes ``cmd_vel`` (Twist, base_link), ``~status`` (std_msgs/String,
@@ -113,7 +114,8 @@ class PidControllerNode:
         self.trajectory = collections.deque(maxlen=int(rospy.get_param('~trajectory_length', 600)))
         self.trajectory_pub = rospy.Publisher('~trajectory', Path, queue_size=1)
         if rospy.get_param('~clicked_point_waypoints', True):
-            rospy.Subscriber('/clicked_point', PointStamped, self.on_clicked_point, queue_size=10)
+            rospy.Subscriber(rospy.get_param('~clicked_point_topic', '/clicked_point'), PointStamped,
+                             self.on_clicked_point, queue_size=10)
         self.period = 1.0 / rate
         threading.Thread(target=self.control_loop, name='control_loop', daemon=True).start()
         rospy.Timer(rospy.Duration(0.2), self.on_trajectory_timer)

@@ -31,12 +31,22 @@ checked against the world; collisions are published and logged.  With
 | ~hardware | none | none: cmd_vel drives the black-box plant; emulated: four emulated VESCs on ptys |
 | ~vesc_dir | /tmp/omni_nav_vesc | emulated: where the pty links vesc0 ... vesc3 appear |
 | ~vesc_layout | can | emulated: can (vesc0 + CAN ids 1-3 behind it) or ports (one pty per wheel) |
+| ~robots | [] | several robots in one world: ``[{name, robot, initial_pose, model_set}, ...]`` (below) |
+| ~mocap_topic | /vrpn_client_node/%s/pose | with ``~robots``: each robot's pose topic (%s = its name) |
 
 With ``~lockstep`` the clock waits (bounded in wall time) for ``cmd_vel`` at
 every multiple of the control period and ``subgoal`` at every multiple of
 the horizon's (both nodes tick there; the horizon from the goal on
 ``move_base/goal`` to its result), for ``local_costmap`` after each scan and
 for one ``setpoint`` per ``subgoal``.
+
+With ``~robots`` (two or more) the robots share the world (issue "two robots at once"): each
+robot's lidar sees the others' footprints and the world's moving obstacles, each contact is
+reported per robot.  Robot ``NAME`` reads ``NAME/cmd_vel`` and ``NAME/initialpose``, publishes
+``NAME/scan`` (frame ``NAME/laser``), its mocap pose on ``~mocap_topic`` (vrpn_client_ros's
+names), ``~NAME/ground_truth``, ``~NAME/collision``, and tf map -> ``NAME/base_link`` ->
+``NAME/laser``; ``~robot``, ``~initial_pose`` and ``~model_set`` are then per entry.  Lockstep
+and emulated hardware take one robot.
 
 With ``~hardware: emulated`` the real vesc_driver node talks to the
 emulated controllers and the robot moves from their wheel speeds through
@@ -70,6 +80,7 @@ from omni_nav.ros.params import ParamError, get_float, get_floats, run_node, shu
 from omni_nav.sim.faults import DelayLine, Faults
 from omni_nav.sim.lidar import LidarSpec
 from omni_nav.sim.lockstep import Gate, is_instant
+from omni_nav.sim.moving import Scene
 from omni_nav.sim.plant import KinematicPlant
 from omni_nav.sim.simulation import Simulation
 from omni_nav.sim.world import load_world
@@ -90,15 +101,145 @@ def faults_from_params():
         raise ParamError('fault parameters: %s' % err) from None
 
 
+class SimRobot:
+    """One robot of the simulator: its Simulation, held command, delay line, publishers and frames.
+
+    ``name`` None: the only robot, on the node's own topic names; else the robot ``name`` of
+    several, on prefixed topics and frames (module docstring)."""
+
+    def __init__(self, node, name, robot, start, world, faults, seed, scene, plant=None):
+        self.name = name
+        prefix = '' if name is None else name + '/'
+        private = '~' + prefix
+        self.frame_id = node.frame_id
+        self.base_frame = prefix + rospy.get_param('~base_frame', 'base_link')
+        self.laser_frame = prefix + rospy.get_param('~laser_frame', 'laser')
+        self.sim = Simulation(robot, start, world, node.lidar_spec, faults, seed=seed, plant=plant, scene=scene,
+                              name=name or 'robot')
+        self.delay = DelayLine(faults.latency_s)
+        self.lock = threading.Lock()
+        self.cmd = np.zeros(3)
+        self.cmd_elapsed = 0.0    # simulated seconds since the last cmd_vel
+        pose_topic = 'pose' if name is None else rospy.get_param('~mocap_topic', '/vrpn_client_node/%s/pose') % name
+        self.pose_pub = rospy.Publisher(pose_topic, PoseStamped, queue_size=10, tcp_nodelay=True)
+        self.scan_pub = rospy.Publisher(prefix + 'scan', LaserScan, queue_size=2)
+        self.truth_pub = rospy.Publisher(private + 'ground_truth', Odometry, queue_size=10)
+        self.collision_pub = rospy.Publisher(private + 'collision', Bool, queue_size=1, latch=True)
+        self.collision_pub.publish(Bool(data=False))
+        self.collision_published = False
+        self.tf = node.tf
+        if self.tf is not None:
+            lx, ly, lz, lyaw = robot.laser_pose
+            node.static_transforms.append(conv.transform_msg((lx, ly, lyaw), self.base_frame, self.laser_frame,
+                                                             rospy.Time(0), z=lz))
+        if plant is None:
+            rospy.Subscriber(prefix + 'cmd_vel', Twist, lambda msg: node.on_cmd_vel(self, msg), queue_size=10)
+        rospy.Subscriber(prefix + 'initialpose', PoseWithCovarianceStamped, self.on_initial_pose, queue_size=1)
+
+    def label(self):
+        return 'simulator' if self.name is None else 'simulator (%s)' % self.name
+
+    def on_cmd_vel(self, msg):
+        if not conv.twist_is_finite(msg):
+            rospy.logwarn_throttle(1.0, '%s: ignoring non-finite cmd_vel' % self.label())
+            return
+        with self.lock:
+            self.cmd = np.array(conv.twist_from_msg(msg))
+            self.cmd_elapsed = 0.0
+
+    def on_initial_pose(self, msg):
+        pose = conv.pose2d_from_pose(msg.pose.pose)
+        if not pose.is_finite():
+            rospy.logwarn('%s: ignoring non-finite initial pose', self.label())
+            return
+        with self.lock:
+            self.sim.teleport(pose)
+        rospy.loginfo('%s: robot moved to (%.3f, %.3f, %.3f)', self.label(), *pose)
+
+    def advance(self, step_s, cmd_timeout, wheel_speeds=None):
+        with self.lock:
+            if wheel_speeds is not None:
+                self.sim.plant.step_wheels(wheel_speeds, step_s)
+            else:
+                if self.cmd_elapsed > cmd_timeout:
+                    self.cmd[:] = 0.0
+                self.sim.advance(self.cmd, step_s)
+            self.cmd_elapsed += step_s
+
+    def sample_pose(self, now):
+        with self.lock:
+            pose, vel = self.sim.pose, self.sim.plant.velocity_body
+            new_collision = self.sim.check_collision()
+            in_collision = self.sim.in_collision
+        stamp = rospy.Time.from_sec(now)
+        self.truth_pub.publish(conv.odometry_msg(pose, vel, self.frame_id, self.base_frame, stamp))
+        if new_collision:
+            contact = self.sim.contacts[-1]
+            rospy.logerr('%s: COLLISION with %s at (%.3f, %.3f, %.3f), %d so far', self.label(), contact.other,
+                         *pose, self.sim.collisions)
+        if in_collision != self.collision_published:
+            self.collision_pub.publish(Bool(data=in_collision))
+            self.collision_published = in_collision
+        measured = self.sim.mocap(now)
+        if measured is not None:
+            self.delay.push(now, ('pose', measured))
+
+    def scan(self, now):
+        with self.lock:
+            ranges = self.sim.scan()
+            pose = self.sim.pose
+        if ranges is not None:
+            self.delay.push(now, ('scan', (ranges, pose)))
+
+    def publish(self, kind, item, stamp, lidar_spec, step_s, substeps):
+        if kind == 'pose':
+            self.pose_pub.publish(conv.pose_stamped(item, self.frame_id, stamp))
+            if self.tf is not None:
+                self.tf.sendTransform(conv.transform_msg(item, self.frame_id, self.base_frame, stamp))
+        else:
+            # tf at the scan's own stamp (the pose the lidar scanned from, as the headless runner's
+            # costmap takes it), so local_costmap never waits for the next mocap sample.
+            # In a mocap outage there is no tf either: it comes from the mocap on the robot.
+            ranges, pose = item
+            if self.tf is not None and round(stamp.to_sec() / step_s) % substeps and \
+                    not self.sim.faults.in_outage(stamp.to_sec()):     # no mocap sample at this stamp
+                self.tf.sendTransform(conv.transform_msg(pose, self.frame_id, self.base_frame, stamp))
+            self.scan_pub.publish(conv.laser_scan_msg(ranges, lidar_spec, self.laser_frame, stamp))
+
+
+def robot_entries(world):
+    """[(name or None, robot, start)] from ``~robots`` (several) or ``~robot`` (one)."""
+    default_start = list(world.start) if world is not None and world.start else [0.0, 0.0, 0.0]
+    entries = rospy.get_param('~robots', [])
+    if not entries:
+        robot = load_robot(rospy.get_param('~robot', 'omni'), rospy.get_param('~model_set', None))
+        return [(None, robot, get_floats('initial_pose', default_start, 3))]
+    if not isinstance(entries, list) or not all(isinstance(e, dict) and e.get('name') for e in entries):
+        raise ParamError('~robots must be a list of {name: ..., robot: ..., initial_pose: [x, y, yaw]}')
+    names = [str(e['name']) for e in entries]
+    if len(set(names)) != len(names):
+        raise ParamError('~robots: two robots named alike in %s' % names)
+    out = []
+    for entry in entries:
+        start = entry.get('initial_pose', default_start)
+        try:
+            start = [float(v) for v in start]
+        except (TypeError, ValueError):
+            start = []
+        if len(start) != 3 or not all(np.isfinite(start)):
+            raise ParamError('~robots: %s: initial_pose must be [x, y, yaw], got %r'
+                             % (entry['name'], entry.get('initial_pose')))
+        out.append((str(entry['name']), load_robot(str(entry.get('robot', 'omni')), entry.get('model_set')), start))
+    return out
+
+
 class SimulatorNode:
-    """Owns the Simulation and the loop thread that drives it."""
+    """Owns the robots' Simulations (one scene) and the loop thread that drives them."""
 
     def __init__(self):
-        robot = load_robot(rospy.get_param('~robot', 'omni'), rospy.get_param('~model_set', None))
         world_file = rospy.get_param('~world', '')
         world = load_world(world_file) if world_file else None
-        default_start = list(world.start) if world is not None and world.start else [0.0, 0.0, 0.0]
-        start = get_floats('initial_pose', default_start, 3)
+        entries = robot_entries(world)
         self.pose_rate = get_float('pose_rate', 120.0, minimum=1.0)
         self.scan_period = 1.0 / get_float('scan_rate', 7.0, minimum=0.1)
         clock_rate = get_float('clock_rate', 600.0, minimum=self.pose_rate)
@@ -107,17 +248,19 @@ class SimulatorNode:
         self.rate_factor = get_float('rate_factor', 1.0, minimum=0.01, maximum=100.0)
         self.cmd_timeout = get_float('cmd_timeout', 0.5, minimum=0.0)
         self.frame_id = rospy.get_param('~frame_id', 'map')
-        self.base_frame = rospy.get_param('~base_frame', 'base_link')
-        self.laser_frame = rospy.get_param('~laser_frame', 'laser')
         self.sim_time = bool(rospy.get_param('/use_sim_time', False))
         faults = faults_from_params()
         self.lidar_spec = LidarSpec(rate_hz=1.0 / self.scan_period)
         self.hardware = rospy.get_param('~hardware', 'none')
         if self.hardware not in ('none', 'emulated'):
             raise ParamError('~hardware must be none or emulated, got %r' % self.hardware)
+        lockstep = self.sim_time and rospy.get_param('~lockstep', False)
+        if len(entries) > 1 and (lockstep or self.hardware != 'none'):
+            raise ParamError('~lockstep and ~hardware: emulated take one robot, ~robots has %d' % len(entries))
         self.sim_now = 0.0
         plant = None
         if self.hardware == 'emulated':
+            robot, start = entries[0][1], entries[0][2]
             try:
                 self.bus = EmulatedBus(robot, rospy.get_param('~vesc_dir', '/tmp/omni_nav_vesc'),
                                        rospy.get_param('~vesc_layout', 'can'), clock=lambda: self.sim_now)
@@ -126,31 +269,23 @@ class SimulatorNode:
             rospy.loginfo('simulator: emulated VESCs at %s (%s layout)',
                           ', '.join(p.path for p in self.bus.ptys), self.bus.layout)
             plant = KinematicPlant(Kinematics(robot), start)
-        self.sim = Simulation(robot, start, world, self.lidar_spec, faults,
-                              seed=int(rospy.get_param('~seed', 0)), plant=plant)
-        self.delay = DelayLine(faults.latency_s)
-        self.lock = threading.Lock()
-        self.cmd = np.zeros(3)
-        self.cmd_elapsed = 0.0    # simulated seconds since the last cmd_vel
-        self.pose_pub = rospy.Publisher('pose', PoseStamped, queue_size=10, tcp_nodelay=True)
-        self.scan_pub = rospy.Publisher('scan', LaserScan, queue_size=2)
-        self.truth_pub = rospy.Publisher('~ground_truth', Odometry, queue_size=10)
-        self.collision_pub = rospy.Publisher('~collision', Bool, queue_size=1, latch=True)
-        self.collision_pub.publish(Bool(data=False))
-        self.collision_published = False
         self.clock_pub = rospy.Publisher('/clock', Clock, queue_size=10, tcp_nodelay=True) if self.sim_time else None
         self.tf = tf2_ros.TransformBroadcaster() if rospy.get_param('~publish_tf', True) else None
+        self.static_transforms = []
+        self.answered = threading.Condition()
+        self.gates = {}                           # lockstep's, below; cmd_vel may come before
+        scene = Scene(getattr(world, 'moving', ()) if world is not None else ())
+        seed = int(rospy.get_param('~seed', 0))
+        self.robots = [SimRobot(self, name, robot, start, world, faults, seed + k, scene, plant)
+                       for k, (name, robot, start) in enumerate(entries)]
+        self.scene = scene
         if self.tf is not None:
             self.static_tf = tf2_ros.StaticTransformBroadcaster()
-            lx, ly, lz, lyaw = robot.laser_pose
-            self.static_tf.sendTransform(conv.transform_msg((lx, ly, lyaw), self.base_frame, self.laser_frame,
-                                                            rospy.Time(0), z=lz))
+            self.static_tf.sendTransform(self.static_transforms)
         if world is not None:
             rospy.Publisher('~world_map', OccupancyGrid, queue_size=1, latch=True).publish(
                 conv.occupancy_grid_msg(world.truth, self.frame_id, rospy.Time(0)))
-        self.answered = threading.Condition()
-        self.gates = {}
-        if self.sim_time and rospy.get_param('~lockstep', False):
+        if lockstep:
             self.lockstep_timeout = get_float('lockstep_timeout', 2.0, minimum=0.01)
             self.gates = {'cmd_vel': Gate('cmd_vel', 1.0 / get_float('control_rate', 100.0, minimum=1.0)),
                           'local_costmap': Gate('local_costmap', self.scan_period),
@@ -162,27 +297,20 @@ class SimulatorNode:
             rospy.Subscriber('subgoal', AnyMsg, self.on_subgoal, queue_size=5)
             rospy.Subscriber('move_base/goal', AnyMsg, lambda _m: self.engage_subgoals(True), queue_size=5)
             rospy.Subscriber('move_base/result', AnyMsg, lambda _m: self.engage_subgoals(False), queue_size=5)
-        if self.hardware == 'none':
-            rospy.Subscriber('cmd_vel', Twist, self.on_cmd_vel, queue_size=10)
-        else:
+        if self.hardware == 'emulated':
             rospy.on_shutdown(self.bus.close)
             rospy.Subscriber('~unplug_vesc', Int32, lambda m: self.set_plugged(m.data, False), queue_size=5)
             rospy.Subscriber('~plug_vesc', Int32, lambda m: self.set_plugged(m.data, True), queue_size=5)
-        rospy.Subscriber('initialpose', PoseWithCovarianceStamped, self.on_initial_pose, queue_size=1)
-        rospy.loginfo('simulator: %s robot (%s model) in %s at %s, %s', robot.name, robot.model_name,
-                      world.name if world else 'free space', start,
-                      'sim time x%.2f' % self.rate_factor if self.sim_time else 'wall time')
+        for name, robot, start in entries:
+            rospy.loginfo('simulator: %s%s robot (%s model) in %s at %s, %s', '' if name is None else name + ': ',
+                          robot.name, robot.model_name, world.name if world else 'free space', start,
+                          'sim time x%.2f' % self.rate_factor if self.sim_time else 'wall time')
         self.thread = threading.Thread(target=self.loop, name='sim_loop', daemon=True)
         self.thread.start()
 
-    def on_cmd_vel(self, msg):
+    def on_cmd_vel(self, robot, msg):
         self.note('cmd_vel')
-        if not conv.twist_is_finite(msg):
-            rospy.logwarn_throttle(1.0, 'simulator: ignoring non-finite cmd_vel')
-            return
-        with self.lock:
-            self.cmd = np.array(conv.twist_from_msg(msg))
-            self.cmd_elapsed = 0.0
+        robot.on_cmd_vel(msg)
 
     # -- lockstep (sim.lockstep) ---------------------------------------------
     def note(self, name):
@@ -224,15 +352,6 @@ class SimulatorNode:
             (pty.plug if plugged else pty.unplug)()
             rospy.logwarn('simulator: %s %s', pty.path, 'plugged back' if plugged else 'UNPLUGGED')
 
-    def on_initial_pose(self, msg):
-        pose = conv.pose2d_from_pose(msg.pose.pose)
-        if not pose.is_finite():
-            rospy.logwarn('simulator: ignoring non-finite initial pose')
-            return
-        with self.lock:
-            self.sim.teleport(pose)
-        rospy.loginfo('simulator: robot moved to (%.3f, %.3f, %.3f)', *pose)
-
     def loop(self):
         try:
             self._loop()
@@ -246,32 +365,30 @@ class SimulatorNode:
         step = 0
         next_scan = 0.0
         while not rospy.is_shutdown():
-            with self.lock:
-                if self.hardware == 'emulated':
-                    self.sim.plant.step_wheels(self.bus.wheel_speeds(), self.step_s)
-                else:
-                    if self.cmd_elapsed > self.cmd_timeout:
-                        self.cmd[:] = 0.0
-                    self.sim.advance(self.cmd, self.step_s)
-                self.cmd_elapsed += self.step_s
+            wheels = self.bus.wheel_speeds() if self.hardware == 'emulated' else None
+            for robot in self.robots:
+                robot.advance(self.step_s, self.cmd_timeout, wheels)
             step += 1
             sim_s = step * self.step_s
             now = t0 + sim_s
             self.sim_now = now
+            self.scene.set_time(sim_s)
             # Sensors first, then the clock: a node that ticks at this instant sees this
             # instant's pose and scan, as in the headless runner.
             if step % self.substeps == 0:
-                self.sample_pose(now)
+                for robot in self.robots:
+                    robot.sample_pose(now)
             if sim_s >= next_scan:
                 next_scan += self.scan_period
-                ranges = self.sim.scan()
-                if ranges is not None:
-                    self.delay.push(now, ('scan', (ranges, self.sim.pose)))
-            for captured, (kind, item) in self.delay.pop_ready(now):
-                if kind == 'scan' and self.gates:
-                    with self.answered:
-                        self.gates['local_costmap'].triggered(now)
-                self.publish(kind, item, rospy.Time.from_sec(captured))
+                for robot in self.robots:
+                    robot.scan(now)
+            for robot in self.robots:
+                for captured, (kind, item) in robot.delay.pop_ready(now):
+                    if kind == 'scan' and self.gates:
+                        with self.answered:
+                            self.gates['local_costmap'].triggered(now)
+                    robot.publish(kind, item, rospy.Time.from_sec(captured), self.lidar_spec, self.step_s,
+                                  self.substeps)
             if self.gates:
                 self.hold_clock()                  # the costmap of this scan, before the nodes tick
                 self.expect_ticks(sim_s, now)      # before the clock that triggers them goes out
@@ -290,37 +407,6 @@ class SimulatorNode:
                 gate = self.gates.get(name)
                 if gate is not None and is_instant(sim_s, gate.period_s, self.step_s):
                     gate.triggered(now)
-
-    def sample_pose(self, now):
-        with self.lock:
-            pose, vel = self.sim.pose, self.sim.plant.velocity_body
-            new_collision = self.sim.check_collision()
-            in_collision = self.sim.in_collision
-        stamp = rospy.Time.from_sec(now)
-        self.truth_pub.publish(conv.odometry_msg(pose, vel, self.frame_id, self.base_frame, stamp))
-        if new_collision:
-            rospy.logerr('simulator: COLLISION at (%.3f, %.3f, %.3f), %d so far', *pose, self.sim.collisions)
-        if in_collision != self.collision_published:
-            self.collision_pub.publish(Bool(data=in_collision))
-            self.collision_published = in_collision
-        measured = self.sim.mocap(now)
-        if measured is not None:
-            self.delay.push(now, ('pose', measured))
-
-    def publish(self, kind, item, stamp):
-        if kind == 'pose':
-            self.pose_pub.publish(conv.pose_stamped(item, self.frame_id, stamp))
-            if self.tf is not None:
-                self.tf.sendTransform(conv.transform_msg(item, self.frame_id, self.base_frame, stamp))
-        else:
-            # tf at the scan's own stamp (the pose the lidar scanned from, as the headless runner's
-            # costmap takes it), so local_costmap never waits for the next mocap sample.
-            # In a mocap outage there is no tf either: it comes from the mocap on the robot.
-            ranges, pose = item
-            if self.tf is not None and round(stamp.to_sec() / self.step_s) % self.substeps and \
-                    not self.sim.faults.in_outage(stamp.to_sec()):     # no mocap sample at this stamp
-                self.tf.sendTransform(conv.transform_msg(pose, self.frame_id, self.base_frame, stamp))
-            self.scan_pub.publish(conv.laser_scan_msg(ranges, self.lidar_spec, self.laser_frame, stamp))
 
 
 def main():

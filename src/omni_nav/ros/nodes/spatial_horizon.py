@@ -1,6 +1,6 @@
 """spatial_horizon node: goals, the global plan, and subgoals at look-ahead L.
 
-Thesis section 6.2.  Goals come from ``/move_base_simple/goal`` (RViz's
+Thesis section 6.2.  Goals come from ``~simple_goal_topic`` (RViz's
 "2D Nav Goal") and from the ``move_base`` action (move_base_msgs/MoveBaseAction,
 so move_base clients work unchanged).  The node calls ``make_plan``
 (nav_msgs/GetPlan: the embedded global_planner or a real move_base) and
@@ -23,10 +23,11 @@ preempted by a new goal; a cancel holds the robot where it is.
 | ~pose_timeout | 0.2 | the pose is stale after [s] |
 | ~line_of_sight | preset (improved: true) | pull hidden subgoals back along the path (needs ``local_costmap``) |
 | ~frame_id | map | fixed frame |
+| ~simple_goal_topic | /move_base_simple/goal | RViz "2D Nav Goal" (a robot's own topic when several share RViz) |
 | lookahead_m ... max_replan_failures | core HorizonParams, cfg/SpatialHorizon.cfg | dynamic_reconfigure, see README |
 
 Topics: subscribes ``pose`` (``odom`` with ~use_odom), ``local_costmap`` (and its ``_updates``),
-``/move_base_simple/goal``, ``pid_controller/status``, ``vfh/status``, ``global_planner/status``;
+``~simple_goal_topic``, ``pid_controller/status``, ``vfh/status``, ``global_planner/status``;
 publishes ``subgoal`` (PoseStamped), ``~global_plan`` (Path), ``~status``
 (String).  Action server ``move_base``.
 """
@@ -104,7 +105,8 @@ class SpatialHorizonNode:
         rospy.Subscriber('vfh/status', String, self.on_vfh_status, queue_size=5)
         self.planner_status_sub = rospy.Subscriber('global_planner/status', String, self.on_planner_status,
                                                    queue_size=5)
-        rospy.Subscriber('/move_base_simple/goal', PoseStamped, self.on_simple_goal, queue_size=1)
+        rospy.Subscriber(rospy.get_param('~simple_goal_topic', '/move_base_simple/goal'), PoseStamped,
+                         self.on_simple_goal, queue_size=1)
         self.server = actionlib.SimpleActionServer('move_base', MoveBaseAction, self.execute,
                                                    auto_start=False)
         self.server.start()
