@@ -126,8 +126,9 @@ def print_dynabarn(rows):
     for moving, label in ((False, 'static (as bench_barn)'), (True, 'with moving obstacles')):
         part = [r for r in rows if r['job'][0] == 'barn' and r['job'][2] == moving]
         print('| %s, %d | %.1f | %.1f | %.2f | %.4f |' % (
-            label, len(part), 100.0 * np.mean([r['success'] for r in part]), 100.0 * np.mean([r['collided'] for r in part]),
-            mean([r['time'] for r in part if r['success']]), np.mean([r['score'] for r in part])))
+            label, len(part), 100.0 * np.mean([r['success'] for r in part]),
+            100.0 * np.mean([r['collided'] for r in part]), mean([r['time'] for r in part if r['success']]),
+            np.mean([r['score'] for r in part])))
 
 
 def plot(rows, path_swap, path_cross):

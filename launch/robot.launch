@@ -1,12 +1,19 @@
 <!-- omni_nav on the real robot: VESC driver, PID controller, navigation.
      roslaunch omni_nav robot.launch robot:=mecanum map_file:=/path/to/lab.yaml
-     Pair it with vrpn_client_ros (OptiTrack) for pose_topic and ydlidar_ros_driver for scan_topic. -->
+     Pair it with vrpn_client_ros (OptiTrack) for pose_topic and ydlidar_ros_driver for scan_topic.
+     Two robots on one master: ns:=omni on one, ns:=mecanum map_server:=false on the other
+     (README "Two robots"): topics under /NS, frames NS/base_link and NS/laser, goals on
+     /NS/move_base_simple/goal and the /NS/move_base action. -->
 <launch>
+  <arg name="ns" default="" doc="namespace and frame prefix of this robot's stack; empty = the root, unprefixed frames"/>
+  <arg name="frame_prefix" default="$(eval ns + '/' if ns else '')" doc="prefix of base_link, laser and odom"/>
+  <arg name="map_server" default="true" doc="serve /map from this robot (one robot or the workstation does, with several)"/>
+  <arg name="other_robots" default="[]" doc="robots layer of the local costmap: '[{pose_topic: /vrpn_client_node/NAME/pose, robot: omni}]'"/>
   <arg name="realtime_priority" default="0" doc="SCHED_FIFO priority of pid_controller's 100 Hz loop (needs root or rtprio); 0 = normal scheduling"/>
   <arg name="robot" default="omni" doc="omni | mecanum"/>
   <arg name="map_file" default="$(find omni_nav)/maps/arena.yaml" doc="map_server YAML of the lab"/>
   <arg name="pose_topic" default="/vrpn_client_node/$(arg robot)/pose" doc="mocap PoseStamped (OptiTrack)"/>
-  <arg name="scan_topic" default="/scan" doc="LaserScan of the lidar"/>
+  <arg name="scan_topic" default="scan" doc="LaserScan of the lidar (relative: in the namespace)"/>
   <arg name="laser_x" default="0.0"/>
   <arg name="laser_y" default="0.0"/>
   <arg name="laser_z" default="0.2"/>
@@ -25,35 +32,46 @@
 
   <param name="/use_sim_time" value="false"/>
 
-  <node pkg="omni_nav" type="vesc_driver" name="vesc_driver" output="screen" respawn="true">
-    <param name="robot" value="$(arg robot)"/>
-    <rosparam param="ports" subst_value="true">[$(arg port_1), $(arg port_2), $(arg port_3), $(arg port_4)]</rosparam>
-    <rosparam param="can_ids" subst_value="true">$(arg can_ids)</rosparam>
-    <param name="publish_tf" value="$(arg wheel_odom_tf)"/>
-  </node>
+  <node if="$(arg map_server)" pkg="omni_nav" type="map_server" name="map_server" args="$(arg map_file)" required="true"/>
 
-  <node pkg="omni_nav" type="mocap_tf" name="mocap_tf">
-    <remap from="pose" to="$(arg pose_topic)"/>
-  </node>
-  <node pkg="tf2_ros" type="static_transform_publisher" name="laser_tf"
-        args="$(arg laser_x) $(arg laser_y) $(arg laser_z) $(arg laser_yaw) 0 0 base_link laser"/>
+  <group ns="$(eval ns if ns else '/')">
+    <node pkg="omni_nav" type="vesc_driver" name="vesc_driver" output="screen" respawn="true">
+      <param name="robot" value="$(arg robot)"/>
+      <rosparam param="ports" subst_value="true">[$(arg port_1), $(arg port_2), $(arg port_3), $(arg port_4)]</rosparam>
+      <rosparam param="can_ids" subst_value="true">$(arg can_ids)</rosparam>
+      <param name="publish_tf" value="$(arg wheel_odom_tf)"/>
+      <param name="base_frame" value="$(arg frame_prefix)base_link"/>
+      <param name="odom_frame" value="$(arg frame_prefix)odom"/>
+    </node>
 
-  <node pkg="omni_nav" type="map_server" name="map_server" args="$(arg map_file)" required="true"/>
+    <node pkg="omni_nav" type="mocap_tf" name="mocap_tf">
+      <param name="base_frame" value="$(arg frame_prefix)base_link"/>
+      <remap from="pose" to="$(arg pose_topic)"/>
+    </node>
+    <node pkg="tf2_ros" type="static_transform_publisher" name="laser_tf"
+          args="$(arg laser_x) $(arg laser_y) $(arg laser_z) $(arg laser_yaw) 0 0 $(arg frame_prefix)base_link $(arg frame_prefix)laser"/>
 
-  <!-- planner:=plugin: move_base's OmniLocalPlanner is the controller. -->
-  <include unless="$(eval navigation and planner == 'plugin')" file="$(find omni_nav)/launch/controller.launch">
-    <arg name="robot" value="$(arg robot)"/>
-    <arg name="pose_topic" value="$(arg pose_topic)"/>
-    <arg name="realtime_priority" value="$(arg realtime_priority)"/>
-  </include>
+    <!-- planner:=plugin: move_base's OmniLocalPlanner is the controller. -->
+    <include unless="$(eval navigation and planner == 'plugin')" file="$(find omni_nav)/launch/controller.launch">
+      <arg name="robot" value="$(arg robot)"/>
+      <arg name="pose_topic" value="$(arg pose_topic)"/>
+      <arg name="realtime_priority" value="$(arg realtime_priority)"/>
+      <arg name="frame_prefix" value="$(arg frame_prefix)"/>
+      <arg name="clicked_point_topic" value="clicked_point"/>
+    </include>
 
-  <include if="$(arg navigation)" file="$(find omni_nav)/launch/navigation.launch">
-    <arg name="robot" value="$(arg robot)"/>
-    <arg name="vfh" value="$(arg vfh)"/>
-    <arg name="planner" value="$(arg planner)"/>
-    <arg name="pose_topic" value="$(arg pose_topic)"/>
-    <arg name="scan_topic" value="$(arg scan_topic)"/>
-  </include>
+    <include if="$(arg navigation)" file="$(find omni_nav)/launch/navigation.launch">
+      <arg name="robot" value="$(arg robot)"/>
+      <arg name="vfh" value="$(arg vfh)"/>
+      <arg name="planner" value="$(arg planner)"/>
+      <arg name="pose_topic" value="$(arg pose_topic)"/>
+      <arg name="scan_topic" value="$(arg scan_topic)"/>
+      <arg name="frame_prefix" value="$(arg frame_prefix)"/>
+      <arg name="map_topic" value="/map"/>
+      <arg name="simple_goal_topic" value="move_base_simple/goal"/>
+      <arg name="other_robots" value="$(arg other_robots)"/>
+    </include>
+  </group>
 
   <arg name="rviz_config" value="omni_nav" unless="$(eval planner == 'plugin')"/>
   <arg name="rviz_config" value="move_base" if="$(eval planner == 'plugin')"/>

@@ -12,6 +12,8 @@ CASES = [
     ('navigation.launch', []), ('controller.launch', ['kp:=1.5']),
     ('sim.launch', ['planner:=plugin', 'rviz:=true']), ('sim.launch', ['planner:=move_base']),
     ('robot.launch', ['planner:=plugin', 'robot:=mecanum']),
+    ('multi_sim.launch', ['rviz:=true']), ('multi_sim.launch', ['cooperative:=false']),
+    ('robot.launch', ['ns:=mecanum', 'robot:=mecanum', 'map_server:=false']), ('robot_stack.launch', ['ns:=omni']),
 ]
 # planner -> nodes that must run / must not (move_base itself is only resolved, not started).
 PLANNER_NODES = {
@@ -72,3 +74,36 @@ def test_kp_override_reaches_the_controller():
                          capture_output=True, text=True, timeout=60, check=False)
     assert out.returncode == 0, out.stderr
     assert "/pid_controller/kp_x: 1.5" in out.stdout
+
+
+def dump_params(*args):
+    ros_environment()
+    out = subprocess.run(['roslaunch', '--dump-params', 'omni_nav'] + list(args), capture_output=True, text=True,
+                         timeout=60, check=False)
+    assert out.returncode == 0, out.stderr
+    return out.stdout
+
+
+def test_two_robots_run_two_namespaced_stacks_with_prefixed_frames_and_their_own_goal_topics():
+    ros_environment()
+    nodes = subprocess.run(['roslaunch', '--nodes', 'omni_nav', 'multi_sim.launch'], capture_output=True, text=True,
+                           timeout=60, check=True).stdout.split()
+    for name in ('omni', 'mecanum'):
+        assert {'/%s/%s' % (name, n) for n in ('pid_controller', 'spatial_horizon', 'vfh', 'local_costmap',
+                                               'global_planner')} <= set(nodes)
+    assert not {'/pid_controller', '/spatial_horizon', '/vfh'} & set(nodes)       # nothing left at the root
+    params = dump_params('multi_sim.launch')
+    for line in ('/omni/local_costmap/base_frame: omni/base_link',
+                 '/mecanum/pid_controller/base_frame: mecanum/base_link',
+                 '/omni/spatial_horizon/simple_goal_topic: move_base_simple/goal',
+                 '/mecanum/pid_controller/clicked_point_topic: clicked_point',
+                 '/omni/local_costmap/other_robots:\n- pose_topic: /vrpn_client_node/mecanum/pose\n  robot: mecanum'):
+        assert line in params, line
+    assert '/omni/local_costmap/other_robots: []' in dump_params('multi_sim.launch', 'cooperative:=false')
+
+
+def test_robot_launch_without_a_namespace_keeps_the_root_names_and_plain_frames():
+    params = dump_params('robot.launch')
+    for line in ('/pid_controller/base_frame: base_link', '/mocap_tf/base_frame: base_link',
+                 '/vesc_driver/odom_frame: odom'):
+        assert line in params, line
