@@ -22,6 +22,7 @@ catkin_install_python(PROGRAMS
   scripts/map_server
   scripts/mocap_tf
   scripts/pid_controller
+  scripts/robot_description
   scripts/run_scenarios
   scripts/simulator
   scripts/spatial_horizon

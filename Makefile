@@ -20,7 +20,7 @@ DEBS := ros-core-dev catkin python3-rospy python3-rostest python3-roslaunch pyth
 	python3-std-msgs python3-numpy python3-scipy python3-serial python3-yaml python3-pil \
 	python3-matplotlib python3-numba python3-tf2-geometry-msgs python3-skimage python3-pytest \
 	python3-hypothesis flake8 catkin-lint rosbash rviz xvfb xdotool libgl1-mesa-dri x11-utils imagemagick \
-	stress-ng python3-distributed tf2-tools pybind11-dev python3-dev pluginlib-dev libroscpp-dev libtf2-ros-dev libtf2-geometry-msgs-dev
+	stress-ng python3-distributed tf2-tools ros-robot-state-publisher liburdfdom-tools pybind11-dev python3-dev pluginlib-dev libroscpp-dev libtf2-ros-dev libtf2-geometry-msgs-dev
 
 .PHONY: all setup debs build test unit lint catkin-lint rostest install-test faults test-load demo bench bench-full mutation clean
 

@@ -196,6 +196,7 @@ PLANNERS = [('omni_nav global_planner node', '/move_base/make_plan', None),
             ('move_base + GlobalPlanner', '/gp/move_base/make_plan', 'global_planner/GlobalPlanner'),
             ('move_base + navfn', '/navfn/move_base/make_plan', 'navfn/NavfnROS'),
             ('move_base + OmniGlobalPlanner', '/ogp/move_base/make_plan', 'omni_nav/OmniGlobalPlanner')]
+REFERENCE_PLANNER = 'move_base + GlobalPlanner'       # the ratio column's reference
 
 
 def planner_launch(folder, map_path):
@@ -291,12 +292,13 @@ def planner_section(rounds):
           'omni_nav\'s map_server; %d random start/goal pairs at least 20 m apart, every planner on each, '
           'interleaved in rotating order; GetPlan round trip from this process (persistent connection). '
           'move_base: static + inflation layers (0.55 m, scaling 10), mecanum footprint.\n' % rounds)
-    print('| planner | median [ms] | p90 [ms] | failed | mean path [m] |')
-    print('|---|---|---|---|---|')
+    reference = np.median(times[[label for label, _, _ in PLANNERS].index(REFERENCE_PLANNER)])
+    print('| planner | median [ms] | median / GlobalPlanner\'s (target <= 1.0) | p90 [ms] | failed | mean path [m] |')
+    print('|---|---|---|---|---|---|')
     for (label, _, _), t, n_fail, lens in zip(PLANNERS, times, failures, lengths):
-        t = 1000.0 * np.asarray(t)
-        print('| %s | %.1f | %.1f | %d | %.2f |' % (label, np.median(t), np.percentile(t, 90), n_fail,
-                                                    np.mean(lens)))
+        t = np.asarray(t)
+        print('| %s | %.1f | %.2f | %.1f | %d | %.2f |' % (label, 1000.0 * np.median(t), np.median(t) / reference,
+                                                           1000.0 * np.percentile(t, 90), n_fail, np.mean(lens)))
 
 
 # -- 4: the thesis worlds in both move_base modes -------------------------------------------

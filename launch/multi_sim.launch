@@ -18,6 +18,7 @@
   <node pkg="omni_nav" type="simulator" name="simulator" output="screen" required="true">
     <param name="world" value="$(arg world_file)"/>
     <param name="rate_factor" value="$(arg rate_factor)"/>
+    <param name="laser_tf" value="false"/>
     <rosparam param="robots" subst_value="true">
       [{name: omni, robot: omni, initial_pose: $(arg omni_pose)},
        {name: mecanum, robot: mecanum, initial_pose: $(arg mecanum_pose)}]

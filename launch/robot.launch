@@ -48,8 +48,11 @@
       <param name="base_frame" value="$(arg frame_prefix)base_link"/>
       <remap from="pose" to="$(arg pose_topic)"/>
     </node>
-    <node pkg="tf2_ros" type="static_transform_publisher" name="laser_tf"
-          args="$(arg laser_x) $(arg laser_y) $(arg laser_z) $(arg laser_yaw) 0 0 $(arg frame_prefix)base_link $(arg frame_prefix)laser"/>
+    <include file="$(find omni_nav)/launch/description.launch">
+      <arg name="robot" value="$(arg robot)"/>
+      <arg name="frame_prefix" value="$(arg frame_prefix)"/>
+      <arg name="laser" value="$(arg laser_x) $(arg laser_y) $(arg laser_z) $(arg laser_yaw)"/>
+    </include>
 
     <!-- planner:=plugin: move_base's OmniLocalPlanner is the controller. -->
     <include unless="$(eval navigation and planner == 'plugin')" file="$(find omni_nav)/launch/controller.launch">

@@ -12,6 +12,10 @@
   <arg name="realtime_priority" default="0" doc="SCHED_FIFO priority of the 100 Hz loop; 0 = normal"/>
 
   <group ns="$(arg ns)">
+    <include file="$(find omni_nav)/launch/description.launch">
+      <arg name="robot" value="$(arg robot)"/>
+      <arg name="frame_prefix" value="$(arg ns)/"/>
+    </include>
     <include file="$(find omni_nav)/launch/controller.launch">
       <arg name="robot" value="$(arg robot)"/>
       <arg name="kp" value="$(arg kp)"/>

@@ -43,7 +43,12 @@
     <param name="hardware" value="$(arg hardware)"/>
     <param name="vesc_dir" value="$(arg vesc_dir)"/>
     <param name="vesc_layout" value="$(arg vesc_layout)"/>
+    <param name="laser_tf" value="false"/>
   </node>
+
+  <include file="$(find omni_nav)/launch/description.launch">
+    <arg name="robot" value="$(arg robot)"/>
+  </include>
 
   <node if="$(eval hardware == 'emulated')" pkg="omni_nav" type="vesc_driver" name="vesc_driver" output="screen">
     <param name="robot" value="$(arg robot)"/>

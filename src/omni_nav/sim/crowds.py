@@ -38,8 +38,8 @@ def corridor(maps_dir):
     return World(base.static_map, walls, name='corridor')
 
 
-def _scenario(robot, start, goal, world, seed, timeout_s=40.0, **nav):
-    return Scenario(robot, start, [goal], world=world, nav=nav_params(robot, 'improved', **nav), timeout_s=timeout_s,
+def _scenario(robot, start, goal, world, seed, timeout_s=40.0):
+    return Scenario(robot, start, [goal], world=world, nav=nav_params(robot, 'improved'), timeout_s=timeout_s,
                     success_radius_m=SUCCESS_RADIUS_M, settle_after_s=0.0, params=GAINS, seed=seed)
 
 
@@ -70,7 +70,8 @@ def crossing_case(world, count, speed, seed, span):
     """The mecanum robot drives across ``world`` along y = 0 while pedestrians cross its way."""
     world = replace_moving(world, pedestrians(count, speed, span, seed))
     robot = load_robot('mecanum')
-    return [_scenario(robot, (CROSSING_START_X_M, 0.0, 0.0), (CROSSING_GOAL_X_M, 0.0, 0.0), world, seed)], ['mecanum']
+    return [_scenario(robot, (CROSSING_START_X_M, 0.0, 0.0), (CROSSING_GOAL_X_M, 0.0, 0.0), world, seed)], \
+        ['mecanum']
 
 
 def replace_moving(world, moving):

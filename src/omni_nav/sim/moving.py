@@ -94,9 +94,11 @@ def point_polygon_distance(point, polygon):
 
 
 def _segments_cross(a, b, c, d):
+    """Proper crossing (interiors intersect); touching and collinear overlaps are left to the
+    vertex-to-edge distances, which are 0 there."""
     def side(p, q, r):
         return (q[0] - p[0]) * (r[1] - p[1]) - (q[1] - p[1]) * (r[0] - p[0])
-    return side(a, b, c) * side(a, b, d) <= 0 and side(c, d, a) * side(c, d, b) <= 0
+    return side(a, b, c) * side(a, b, d) < 0 and side(c, d, a) * side(c, d, b) < 0
 
 
 def polygon_distance(first, second):

@@ -28,6 +28,8 @@ checked against the world; collisions are published and logged.  With
 | ~control_rate, ~nav_rate | 100.0, 10.0 | lockstep: pid_controller's and spatial_horizon's rates [Hz] |
 | ~frame_id, ~base_frame, ~laser_frame | map, base_link, laser | frames |
 | ~publish_tf | true | broadcast map -> base_link -> laser (false: the robot's own mocap_tf and static tf do) |
+| ~laser_tf | true | also the static base_link -> laser (false: robot_state_publisher has it from robot_description) |
+| ~joint_states_rate | 30.0 | wheel_1 ... wheel_4 on joint_states (inverse kinematics) [Hz], 0 = none |
 | ~hardware | none | none: cmd_vel drives the black-box plant; emulated: four emulated VESCs on ptys |
 | ~vesc_dir | /tmp/omni_nav_vesc | emulated: where the pty links vesc0 ... vesc3 appear |
 | ~vesc_layout | can | emulated: can (vesc0 + CAN ids 1-3 behind it) or ports (one pty per wheel) |
@@ -57,7 +59,8 @@ Topics: subscribes ``cmd_vel`` (Twist), ``initialpose``
 ``~unplug_vesc`` and ``~plug_vesc`` (std_msgs/Int32: pty index, pulls or
 plugs back its USB cable); publishes ``pose``
 (PoseStamped), ``scan`` (LaserScan), ``~ground_truth`` (Odometry, noise-free),
-``~collision`` (std_msgs/Bool, latched), ``~world_map`` (OccupancyGrid of
+``~collision`` (std_msgs/Bool, latched), ``joint_states`` (without emulated
+hardware; vesc_driver publishes them with it), ``~world_map`` (OccupancyGrid of
 everything the lidar can see, latched), tf, and ``/clock`` in sim time.
 """
 import threading
@@ -70,7 +73,7 @@ from geometry_msgs.msg import PoseStamped, PoseWithCovarianceStamped, Twist
 from nav_msgs.msg import OccupancyGrid, Odometry
 from rosgraph_msgs.msg import Clock
 from rospy import AnyMsg
-from sensor_msgs.msg import LaserScan
+from sensor_msgs.msg import JointState, LaserScan
 from std_msgs.msg import Bool, Int32
 
 from omni_nav.core.kinematics import Kinematics
@@ -128,7 +131,11 @@ class SimRobot:
         self.collision_pub.publish(Bool(data=False))
         self.collision_published = False
         self.tf = node.tf
-        if self.tf is not None:
+        self.kinematics = Kinematics(robot)
+        self.wheel_angles = np.zeros(len(robot.wheels))
+        self.joint_pub = rospy.Publisher(prefix + 'joint_states', JointState, queue_size=5) \
+            if plant is None and node.joint_period > 0 else None
+        if self.tf is not None and node.laser_tf:
             lx, ly, lz, lyaw = robot.laser_pose
             node.static_transforms.append(conv.transform_msg((lx, ly, lyaw), self.base_frame, self.laser_frame,
                                                              rospy.Time(0), z=lz))
@@ -164,7 +171,18 @@ class SimRobot:
                 if self.cmd_elapsed > cmd_timeout:
                     self.cmd[:] = 0.0
                 self.sim.advance(self.cmd, step_s)
+                self.wheel_angles += self.kinematics.wheel_speeds(self.sim.plant.velocity_body) * step_s
             self.cmd_elapsed += step_s
+
+    def publish_joints(self, stamp):
+        """The wheels' angles and speeds (what vesc_driver reports on the robot)."""
+        with self.lock:
+            angles = self.wheel_angles.copy()
+            speeds = self.kinematics.wheel_speeds(self.sim.plant.velocity_body)
+        msg = JointState(name=['wheel_%d' % (i + 1) for i in range(angles.size)], position=angles.tolist(),
+                         velocity=np.asarray(speeds).tolist())
+        msg.header.stamp = stamp
+        self.joint_pub.publish(msg)
 
     def sample_pose(self, now):
         with self.lock:
@@ -272,6 +290,9 @@ class SimulatorNode:
         self.clock_pub = rospy.Publisher('/clock', Clock, queue_size=10, tcp_nodelay=True) if self.sim_time else None
         self.tf = tf2_ros.TransformBroadcaster() if rospy.get_param('~publish_tf', True) else None
         self.static_transforms = []
+        self.laser_tf = bool(rospy.get_param('~laser_tf', True))
+        joint_rate = get_float('joint_states_rate', 30.0, minimum=0.0)
+        self.joint_period = int(round(self.pose_rate / joint_rate)) if joint_rate > 0 else 0   # in mocap samples
         self.answered = threading.Condition()
         self.gates = {}                           # lockstep's, below; cmd_vel may come before
         scene = Scene(getattr(world, 'moving', ()) if world is not None else ())
@@ -279,7 +300,7 @@ class SimulatorNode:
         self.robots = [SimRobot(self, name, robot, start, world, faults, seed + k, scene, plant)
                        for k, (name, robot, start) in enumerate(entries)]
         self.scene = scene
-        if self.tf is not None:
+        if self.static_transforms:
             self.static_tf = tf2_ros.StaticTransformBroadcaster()
             self.static_tf.sendTransform(self.static_transforms)
         if world is not None:
@@ -378,6 +399,8 @@ class SimulatorNode:
             if step % self.substeps == 0:
                 for robot in self.robots:
                     robot.sample_pose(now)
+                    if robot.joint_pub is not None and (step // self.substeps) % self.joint_period == 0:
+                        robot.publish_joints(rospy.Time.from_sec(now))
             if sim_s >= next_scan:
                 next_scan += self.scan_period
                 for robot in self.robots:
