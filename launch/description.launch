@@ -5,8 +5,10 @@
   <arg name="robot" default="omni" doc="omni | mecanum | a robot YAML"/>
   <arg name="frame_prefix" default="" doc="prefix of every link, e.g. 'omni/'"/>
   <arg name="laser" default="" doc="'X Y Z YAW' lidar mount in base_link; empty = the robot YAML's"/>
-  <param name="robot_description"
-         command="rosrun omni_nav robot_description $(arg robot) --prefix '$(arg frame_prefix)' $(eval '--laser ' + laser if laser else '')"/>
+  <param if="$(eval laser == '')" name="robot_description"
+         command="rosrun omni_nav robot_description $(arg robot) --prefix '$(arg frame_prefix)'"/>
+  <param unless="$(eval laser == '')" name="robot_description"
+         command="rosrun omni_nav robot_description $(arg robot) --prefix '$(arg frame_prefix)' --laser $(arg laser)"/>
   <node pkg="robot_state_publisher" type="robot_state_publisher" name="robot_state_publisher">
     <param name="publish_frequency" value="30.0"/>
   </node>

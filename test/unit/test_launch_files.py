@@ -2,6 +2,7 @@
 import subprocess
 
 import pytest
+import yaml
 
 from needs import ros_environment
 
@@ -107,3 +108,12 @@ def test_robot_launch_without_a_namespace_keeps_the_root_names_and_plain_frames(
     for line in ('/pid_controller/base_frame: base_link', '/mocap_tf/base_frame: base_link',
                  '/vesc_driver/odom_frame: odom'):
         assert line in params, line
+
+
+def test_each_robot_gets_its_urdf_with_prefixed_links_and_robot_launch_its_lidar_mount():
+    params = yaml.safe_load(dump_params('multi_sim.launch'))
+    assert 'link name="mecanum/base_link"' in params['/mecanum/robot_description']
+    assert 'link name="omni/laser"' in params['/omni/robot_description']
+    assert params['/simulator/laser_tf'] is False                   # robot_state_publisher has it
+    mount = yaml.safe_load(dump_params('robot.launch', 'laser_x:=0.1', 'laser_z:=0.35'))['/robot_description']
+    assert '<child link="laser"/><origin xyz="0.1 0 0.35"' in mount
