@@ -28,7 +28,8 @@ preempted by a new goal; a cancel holds the robot where it is.
 
 Topics: subscribes ``pose`` (``odom`` with ~use_odom), ``local_costmap`` (and its ``_updates``),
 ``~simple_goal_topic``, ``pid_controller/status``, ``vfh/status``, ``global_planner/status``;
-publishes ``subgoal`` (PoseStamped), ``~global_plan`` (Path), ``~status``
+publishes ``subgoal`` (PoseStamped), ``~global_plan`` (Path), ``~current_goal`` (PoseStamped,
+latched: the goal being pursued, in the fixed frame, as move_base's), ``~status``
 (String).  Action server ``move_base``.
 """
 import math
@@ -96,6 +97,7 @@ class SpatialHorizonNode:
         self.bend_limit_pub = rospy.Publisher('~bend_speed_limit', Float64, queue_size=1, tcp_nodelay=True)
         self.reference_pub = rospy.Publisher('~reference_speed', Float64, queue_size=1, tcp_nodelay=True)
         self.plan_pub = rospy.Publisher('~global_plan', Path, queue_size=1, latch=True)
+        self.goal_pub = rospy.Publisher('~current_goal', PoseStamped, queue_size=1, latch=True)
         self.status_pub = rospy.Publisher('~status', String, queue_size=1, latch=True)
         self.action_goal_pub = rospy.Publisher('move_base/goal', MoveBaseActionGoal, queue_size=1)
         rospy.Subscriber('pose', PoseStamped, self.on_pose, queue_size=1)
@@ -222,6 +224,7 @@ class SpatialHorizonNode:
     def pursue(self, target_msg):
         goal = self.target_of(target_msg)
         rospy.loginfo('spatial_horizon: new goal (%.2f, %.2f, %.2f)', *goal)
+        self.goal_pub.publish(conv.pose_stamped(goal, self.frames.fixed_frame, rospy.Time.now()))
         self.status_pub.publish(String(data='planning'))
         start_time = rospy.get_time()
         rate = rospy.Rate(self.rate)
