@@ -216,3 +216,33 @@ def test_local_costmap_rolls_with_the_robot_and_decays():
     assert cmap.grid().origin[0] == pytest.approx(-1.5)
     cmap.update([], [], (0.5, 0.0, 0.0), (0.5, 0.0), now=3.5)       # not seen for 3.5 s
     assert cmap.obstacle_points()[0].size == 0
+
+
+def test_escape_gains_on_a_patch_have_the_signs_of_the_whole_window():
+    """escape_gains runs its distance transform on a patch round the robot; only the gains' signs
+    decide, and they must be those of the whole window's transform (random clutter, every
+    escape length, robots deep inside and at the edge of obstacles)."""
+    from scipy.ndimage import distance_transform_edt
+
+    from omni_nav.core.vfh import escape_gains, ray_cells
+    rng = np.random.default_rng(7)
+    angles = np.linspace(-math.pi, math.pi, 90, endpoint=False)
+    checked = 0
+    for trial in range(60):
+        core = np.zeros((120, 120), dtype=np.int8)
+        for _ in range(rng.integers(3, 30)):
+            r, c = rng.integers(0, 120, 2)
+            core[r:r + rng.integers(1, 25), c:c + rng.integers(1, 25)] = 100
+        grid = GridMap(core, 0.05, (-3.0, -3.0, 0.0))
+        for _ in range(5):
+            xy = tuple(rng.uniform(-3.0, 3.0, 2))
+            skip = int(rng.integers(3, 7))
+            full = distance_transform_edt(core < 100)
+            length = (skip + 1) * 0.05
+            cells, valid = ray_cells(full, grid.origin, 0.05, xy, xy[0] + length * np.cos(angles),
+                                     xy[1] + length * np.sin(angles), np.inf)
+            reference = np.where(valid, cells, np.inf)[:, 1:].min(axis=1) - cells[0, 0]
+            patch = escape_gains(core, grid, xy, angles, skip)
+            assert np.array_equal(np.sign(patch), np.sign(reference)), (trial, xy, skip)
+            checked += 1
+    assert checked == 300

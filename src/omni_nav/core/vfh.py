@@ -157,8 +157,30 @@ def escape_gains(core, costmap, xy, angles, skip):
     least clearance along it minus the clearance at ``xy``: negative when it leads closer to an
     obstacle at any cell, which the escape must never admit (it would let the robot creep
     along the obstacle into it).
+
+    Only the gains' signs are used, so the distance transform runs on a patch around ``xy``
+    (the whole window cost three quarters of an escaping tick): with the patch's half-size at
+    least ``skip`` + 2 cells more than the start's clearance in it (an upper bound of the
+    true one), every line cell whose clearance is at most the start's has its nearest obstacle
+    in the patch, exactly; a larger clearance stays larger than the start's either way.
     """
-    clearance = distance_transform_edt(core < OCCUPANCY_LETHAL)
+    col, row = (int(v) for v in costmap.world_to_cell(xy[0], xy[1]))
+    half = 2 * skip + 3                     # the escape's skip is the padding's cells + 2
+    clearance = np.full(core.shape, np.inf)
+    while True:
+        rows, cols = slice(max(0, row - half), row + half + 1), slice(max(0, col - half), col + half + 1)
+        free = core[rows, cols] < OCCUPANCY_LETHAL
+        whole = half >= max(core.shape)
+        if free.all():                      # no obstacle in the patch: a larger one, or none at all
+            if whole:
+                return np.zeros(len(angles))
+            half = max(core.shape)
+            continue
+        clearance[rows, cols] = distance_transform_edt(free)
+        start = clearance[row, col] if 0 <= row < core.shape[0] and 0 <= col < core.shape[1] else 0.0
+        if whole or half >= skip + 2 + start:
+            break
+        half = int(math.ceil(skip + 2 + start))
     length = (skip + 1) * costmap.resolution
     cells, valid = ray_cells(clearance, costmap.origin, costmap.resolution, xy, xy[0] + length * np.cos(angles),
                              xy[1] + length * np.sin(angles), np.inf)
