@@ -19,6 +19,7 @@ from omni_nav.core.grid_map import GridMap
 from omni_nav.core.grid_search import search
 from omni_nav.core.local_costmap import LocalCostmap, LocalCostmapParams
 from omni_nav.core.movingai import read_map, read_scen
+from omni_nav.core.navigation import nav_params
 from omni_nav.core.planner import GlobalPlanner, PlannerParams, cost_multiplier
 from omni_nav.core.position_controller import ControllerParams, PositionController
 from omni_nav.core.robot import load_robot
@@ -132,6 +133,32 @@ def vfh_timing():
     return vec, loop, full, scan, update
 
 
+def improved_vfh_ticks():
+    """Median of one improved VFH tick (mecanum, S-shape world) [s]: (costmap unchanged, a new
+    costmap so the configuration space is rebuilt, escaping from inside the padded obstacle)."""
+    import copy
+    world = load_world(os.path.join(MAPS, 'world_s_shape.yaml'))
+    robot = load_robot('mecanum')
+    nav = nav_params(robot, 'improved')
+    lidar = Lidar(world)
+    out = []
+    for pose in ((-2.0, -1.5, 0.0), (-0.9, -1.5, 0.0)):          # clear; inside the padded wall tip
+        cmap = LocalCostmap(nav.costmap)
+        cmap.update(lidar.scan(pose), lidar.spec.angles(), pose, pose[:2], 0.0, lidar.spec.range_min)
+        grid = cmap.grid()
+        vfh = VfhFilter(nav.vfh)
+        vfh.filter(grid, pose, (1.6, -1.5, 0.0))
+
+        def fresh(g=grid):
+            new = copy.copy(g)
+            new.data = g.data.copy()          # another array: the configuration space is rebuilt
+            return new
+        out.append(median_time(lambda: vfh.filter(grid, pose, (1.6, -1.5, 0.0)), 50))
+        if len(out) == 1:
+            out.append(median_time(lambda: vfh.filter(fresh(), pose, (1.6, -1.5, 0.0)), 30))
+    return out
+
+
 def controller_and_runner():
     ctrl = PositionController(ControllerParams())
     ctrl.set_goal((3.1, 0.1, 0.9389))
@@ -194,6 +221,9 @@ def main():
     print('| VFH line costs, 360 rays of 2.5 m on the 6 x 6 m window, vectorised | %.3f ms | < 1 ms |' % (vec * 1e3))
     print('| the same, plain per-ray Python loop | %.1f ms (%.0fx slower) | |' % (loop * 1e3, loop / vec))
     print('| one full VFH evaluation (thesis variant, S-shape) | %.3f ms | |' % (vfh * 1e3))
+    same, rebuilt, escaping = improved_vfh_ticks()
+    print('| one improved VFH tick (mecanum, S-shape): costmap unchanged / new costmap (configuration space '
+          'rebuilt) / escaping | %.3f / %.3f / %.3f ms | <= 1 ms |' % (same * 1e3, rebuilt * 1e3, escaping * 1e3))
     print('| lidar scan, 1286 beams, ray cast on the world | %.2f ms | < 5 ms |' % (scan * 1e3))
     print('| local costmap update from one scan (mark, clear, inflate) | %.2f ms | |' % (update * 1e3))
     print('| one position-controller update | %.1f us | < 50 us |' % (ctrl * 1e6))

@@ -277,3 +277,37 @@ def test_an_observed_face_is_not_cleared_a_cell_at_a_time():
     local.data[:] = 0
     planner.merge_local(local)
     assert not planner.observed.any()
+
+
+def _merge_by_world_points(observed, grid, local):
+    """merge_local's rule cell by cell through world coordinates (the general path)."""
+    from scipy import ndimage
+    lethal = local.data >= cm.OCCUPANCY_LETHAL
+    near = ndimage.binary_dilation(lethal, structure=np.ones((3, 3), dtype=bool))
+    for r in range(local.height):
+        for c in range(local.width):
+            x, y = local.cell_to_world(c, r)
+            col, row = grid.world_to_cell(x, y)
+            if not grid.in_bounds(col, row) or local.data[r, c] < 0:
+                continue
+            if lethal[r, c]:
+                observed[row, col] = True
+            elif not near[r, c]:
+                observed[row, col] = False
+
+
+@pytest.mark.parametrize('offset', [(0, 0), (7, -3), (-5, 12), (35, 38), (-20, -20)])
+def test_merge_local_on_aligned_grids_equals_the_rule_cell_by_cell(offset):
+    """The merge slices aligned grids instead of mapping every cell through world coordinates;
+    the same cells change, the window partly off the map included."""
+    rng = np.random.default_rng(abs(hash(offset)) % 1000)
+    grid = GridMap(np.zeros((40, 50), dtype=np.int8), 0.05, (-1.0, -1.0, 0.0))
+    planner = GlobalPlanner(PlannerParams(inscribed_radius_m=0.05, inflation_radius_m=0.1))
+    planner.set_map(grid)
+    planner.observed[:] = rng.random(planner.observed.shape) < 0.3
+    reference = planner.observed.copy()
+    local = GridMap(rng.choice(np.array([-1, 0, 30, 100], dtype=np.int8), size=(16, 16), p=[0.2, 0.5, 0.1, 0.2]),
+                    0.05, (-1.0 + 0.05 * offset[1], -1.0 + 0.05 * offset[0], 0.0))
+    planner.merge_local(local)
+    _merge_by_world_points(reference, grid, local)
+    assert np.array_equal(planner.observed, reference)

@@ -246,3 +246,31 @@ def test_escape_gains_on_a_patch_have_the_signs_of_the_whole_window():
             assert np.array_equal(np.sign(patch), np.sign(reference)), (trial, xy, skip)
             checked += 1
     assert checked == 300
+
+
+def test_static_window_on_an_aligned_map_equals_the_map_at_the_cell_centres():
+    rng = np.random.default_rng(3)
+    static = GridMap(np.where(rng.random((60, 70)) < 0.2, 100, 0).astype(np.int8), 0.05, (-1.5, -2.0, 0.0))
+    costmap = LocalCostmap(LocalCostmapParams(width_m=2.0, height_m=2.0))
+    costmap.set_static(static)
+    for robot in ((0.0, 0.0), (-1.4, -1.9), (1.9, 0.9), (5.0, 5.0)):
+        costmap._roll_to(*robot)
+        mask = costmap._static_window()
+        xs = costmap.origin[0] + (np.arange(costmap.cols) + 0.5) * 0.05
+        ys = costmap.origin[1] + (np.arange(costmap.rows) + 0.5) * 0.05
+        col, row = static.world_to_cell(*np.meshgrid(xs, ys))
+        inside = static.in_bounds(col, row)
+        expected = np.zeros(mask.shape, dtype=bool)
+        expected[inside] = static.data[row[inside], col[inside]] >= cm.MAP_OCCUPIED
+        assert np.array_equal(mask, expected), robot
+
+
+def test_the_window_survives_a_jump_longer_than_itself():
+    """A teleport (RViz's 2D Pose Estimate) further than the window: nothing is kept, nothing raises
+    (the shift's slices went negative and numpy read them from the other end)."""
+    costmap = LocalCostmap(LocalCostmapParams(width_m=2.0, height_m=2.0))
+    spec_angles = np.linspace(-math.pi, math.pi, 360, endpoint=False)
+    costmap.update(np.full(360, 0.5), spec_angles, (0.0, 0.0, 0.0), (0.0, 0.0), 0.0)
+    assert costmap.obstacle.any()
+    costmap.update(np.full(360, np.inf), spec_angles, (5.0, 5.0, 0.0), (5.0, 5.0), 0.1)
+    assert not costmap.obstacle.any() and costmap.origin == (4.0, 4.0)

@@ -29,6 +29,29 @@ def cell_index(coord, origin, resolution):
     return np.floor((np.asarray(coord, dtype=float) - origin) / resolution).astype(np.int64)
 
 
+def aligned_overlap(grid, origin, shape, resolution):
+    """Where a window of ``shape`` cells at ``origin`` (x, y) with ``resolution`` lies on
+    ``grid`` cell for cell: ((grid rows, grid cols), (window rows, window cols)) as slices of
+    the cells both hold (possibly empty), or None unless the resolutions match and the origins
+    are a whole number of cells apart (then each window cell centre falls in exactly that grid
+    cell, as GridMap.world_to_cell would find it)."""
+    if abs(resolution - grid.resolution) > 1e-9 * grid.resolution:
+        return None
+    offsets = []
+    for axis in (1, 0):                     # rows from y, cols from x
+        shift = (origin[axis] - grid.origin[axis]) / grid.resolution
+        if abs(shift - round(shift)) > 1e-6:
+            return None
+        offsets.append(int(round(shift)))
+    out_grid, out_window = [], []
+    for offset, size, limit in zip(offsets, shape, grid.data.shape):
+        lo, hi = max(offset, 0), min(offset + size, limit)
+        hi = max(hi, lo)
+        out_grid.append(slice(lo, hi))
+        out_window.append(slice(lo - offset, hi - offset))
+    return tuple(out_grid), tuple(out_window)
+
+
 class MapLoadError(ValueError):
     """A map YAML or image cannot be used; the message names file and problem."""
 

@@ -23,7 +23,7 @@ import numpy as np
 
 from omni_nav.core import costmap as cm
 from omni_nav.core.geometry import polygon_mask
-from omni_nav.core.grid_map import GridMap, cell_index
+from omni_nav.core.grid_map import GridMap, aligned_overlap, cell_index
 from omni_nav.core.raytrace import clear_rays
 
 
@@ -114,6 +114,13 @@ class LocalCostmap:
         if self._static[0] != self.origin:
             grid, threshold = self.static_map
             res = self.params.resolution
+            overlap = aligned_overlap(grid, self.origin, (self.rows, self.cols), res)
+            if overlap is not None:         # the usual case: one resolution, origins snapped to it
+                (grid_rows, grid_cols), (rows, cols) = overlap
+                mask = np.zeros((self.rows, self.cols), dtype=bool)
+                mask[rows, cols] = grid.data[grid_rows, grid_cols] >= threshold
+                self._static = (self.origin, mask)
+                return mask
             xs = self.origin[0] + (np.arange(self.cols) + 0.5) * res
             ys = self.origin[1] + (np.arange(self.rows) + 0.5) * res
             col, row = grid.world_to_cell(*np.meshgrid(xs, ys))
@@ -190,6 +197,8 @@ def _shift(array, shift_r, shift_c):
     """``array`` seen from a window moved by (shift_r, shift_c) cells; new cells zero."""
     out = np.zeros_like(array)
     rows, cols = array.shape
+    if abs(shift_r) >= rows or abs(shift_c) >= cols:
+        return out                          # moved a whole window or more (a teleport): nothing kept
     src_r = slice(max(0, shift_r), min(rows, rows + shift_r))
     dst_r = slice(max(0, -shift_r), min(rows, rows - shift_r))
     src_c = slice(max(0, shift_c), min(cols, cols + shift_c))

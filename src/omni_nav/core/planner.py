@@ -26,6 +26,7 @@ from scipy import ndimage
 
 from omni_nav.core import costmap as cm
 from omni_nav.core.footprint import footprint_kernel
+from omni_nav.core.grid_map import aligned_overlap
 from omni_nav.core.grid_search import search
 from omni_nav.core.raytrace import round_quotient
 
@@ -207,10 +208,21 @@ class GlobalPlanner:
         replans would alternate between two ways (generated world 32,
         test_scenarios).  The costs are brought up to date at the next :meth:`plan`.
         """
+        lethal_2d = local.data >= cm.OCCUPANCY_LETHAL
+        near = _near(lethal_2d)
+        overlap = aligned_overlap(self.grid, local.origin, local.data.shape, local.resolution)
+        if overlap is not None:             # the usual case: one resolution, origins snapped to it
+            (grid_rows, grid_cols), (rows, cols) = overlap
+            observed = self.observed[grid_rows, grid_cols]          # a view
+            before = observed.copy()
+            known = local.data[rows, cols] >= 0
+            observed[known & ~near[rows, cols]] = False
+            observed[lethal_2d[rows, cols]] = True
+            self._stale |= not np.array_equal(before, observed)
+            return
         rows, cols = np.mgrid[0:local.height, 0:local.width]
         xs, ys = local.cell_to_world(cols.ravel(), rows.ravel())
-        lethal_2d = local.data >= cm.OCCUPANCY_LETHAL
-        near = ndimage.binary_dilation(lethal_2d, structure=np.ones((3, 3), dtype=bool)).ravel()
+        near = near.ravel()
         values = local.data.ravel()
         col, row = self.grid.world_to_cell(xs, ys)
         ok = self.grid.in_bounds(col, row) & (values >= 0)
@@ -328,3 +340,14 @@ class GlobalPlanner:
         d = np.diff(arr, axis=0)
         yaw = np.arctan2(d[:, 1], d[:, 0]).tolist()
         return [(x, y, t) for (x, y), t in zip(pts[:-1], yaw)] + [(pts[-1][0], pts[-1][1], goal_yaw)]
+
+
+def _near(mask):
+    """``mask`` dilated by its 8 neighbours (scipy's 3 x 3 binary dilation, in shifts)."""
+    out = mask.copy()
+    out[1:, :] |= mask[:-1, :]
+    out[:-1, :] |= mask[1:, :]
+    rows = out.copy()
+    out[:, 1:] |= rows[:, :-1]
+    out[:, :-1] |= rows[:, 1:]
+    return out
