@@ -43,3 +43,14 @@ def sweep_options(argv):
 def shared_dir():
     """The shared/ folder beside the repository (benchmark data)."""
     return os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), '..', '..', 'shared'))
+
+
+def finish_plot(fig, ax, path, xlabel, ylabel):
+    """Label the axes, add the legend, save ``fig`` to ``path`` and close it."""
+    import matplotlib.pyplot as plt
+    ax.set_xlabel(xlabel)
+    ax.set_ylabel(ylabel)
+    ax.legend(fontsize=8)
+    fig.tight_layout()
+    fig.savefig(path, dpi=80)
+    plt.close(fig)

@@ -15,7 +15,7 @@ import sys
 
 import numpy as np
 
-from bench_common import header, shared_dir, sweep_options
+from bench_common import finish_plot, header, shared_dir, sweep_options
 from omni_nav.core.navigation import nav_params
 from omni_nav.core.robot import load_robot
 from omni_nav.sim import crowds
@@ -164,12 +164,7 @@ def plot(rows, path_swap, path_cross):
     ax.set_title('crossing, %s, %d pedestrians at %.1f m/s (grey: at t = 0), seed 0: %s' % (
         env, count, speed, 'success' if row['success'] else 'contact'), fontsize=9)
     ax.set_aspect('equal')
-    ax.set_xlabel('x [m]')
-    ax.set_ylabel('y [m]')
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path_cross, dpi=80)
-    plt.close(fig)
+    finish_plot(fig, ax, path_cross, 'x [m]', 'y [m]')
 
 
 def main():

@@ -11,7 +11,7 @@ import os
 
 import numpy as np
 
-from bench_common import header
+from bench_common import finish_plot, header
 
 from omni_nav.core.costmap import MAP_OCCUPIED
 from omni_nav.core.position_controller import ControllerParams
@@ -152,12 +152,7 @@ def plot_error_along_path(path, runs):
     for label, run in runs.items():
         travelled = np.concatenate([[0.0], np.cumsum(np.hypot(*np.diff(run.pose[:, :2], axis=0).T))])
         ax.plot(travelled, distances_to_polyline(run.pose[:, :2], np.asarray(run.plan)[:, :2]), label=label)
-    ax.set_xlabel('distance travelled [m]')
-    ax.set_ylabel('distance from the plan [m]')
-    ax.legend(fontsize=8)
-    fig.tight_layout()
-    fig.savefig(path, dpi=80)
-    plt.close(fig)
+    finish_plot(fig, ax, path, 'distance travelled [m]', 'distance from the plan [m]')
 
 
 def obstacles():

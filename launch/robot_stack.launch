@@ -10,6 +10,7 @@
   <arg name="kp" default="" doc="override Kp on x, y and theta"/>
   <arg name="other_robots" default="[]" doc="robots layer: '[{pose_topic: T, robot: omni}, ...]'; [] = lidar only"/>
   <arg name="realtime_priority" default="0" doc="SCHED_FIFO priority of the 100 Hz loop; 0 = normal"/>
+  <arg name="waypoint_clicks" default="true" doc="RViz Publish Point on NS/clicked_point appends waypoints"/>
 
   <group ns="$(arg ns)">
     <include file="$(find omni_nav)/launch/description.launch">
@@ -22,6 +23,7 @@
       <arg name="pose_topic" value="$(arg pose_topic)"/>
       <arg name="frame_prefix" value="$(arg ns)/"/>
       <arg name="clicked_point_topic" value="clicked_point"/>
+      <arg name="waypoint_clicks" value="$(arg waypoint_clicks)"/>
       <arg name="realtime_priority" value="$(arg realtime_priority)"/>
     </include>
     <include file="$(find omni_nav)/launch/navigation.launch">

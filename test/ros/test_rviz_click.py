@@ -57,9 +57,11 @@ class RvizClick(unittest.TestCase):
         self.clicked = []
         self.goals = []
         self.truth = None
-        rospy.Subscriber('/clicked_point', PointStamped, self.clicked.append)
-        rospy.Subscriber('/move_base_simple/goal', PoseStamped, self.goals.append)
-        rospy.Subscriber('simulator/ground_truth', Odometry,
+        # The first Publish Point and 2D Nav Goal tools of the config (their shortcuts c and g) and
+        # the robot they drive (multi_robot_rviz_click.test: the omni robot of two).
+        rospy.Subscriber(rospy.get_param('~clicked_topic', '/clicked_point'), PointStamped, self.clicked.append)
+        rospy.Subscriber(rospy.get_param('~goal_topic', '/move_base_simple/goal'), PoseStamped, self.goals.append)
+        rospy.Subscriber(rospy.get_param('~truth_topic', 'simulator/ground_truth'), Odometry,
                          lambda m: setattr(self, 'truth', conv.pose2d_from_msg(m)[1]))
 
     def tearDown(self):
