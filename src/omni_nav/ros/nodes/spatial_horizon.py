@@ -112,6 +112,7 @@ class SpatialHorizonNode:
         self.server = actionlib.SimpleActionServer('move_base', MoveBaseAction, self.execute,
                                                    auto_start=False)
         self.server.start()
+        rospy.on_shutdown(self.stop_status_timer)
         self.status_pub.publish(String(data='idle'))
 
     # -- inputs -----------------------------------------------------------
@@ -148,6 +149,16 @@ class SpatialHorizonNode:
 
     def on_planner_status(self, msg):
         self.planner_status = (msg.data, self.planner_status[1] + 1)
+
+    def stop_status_timer(self):
+        """Stop actionlib's status timer before rospy closes the topics: it checks is_shutdown and
+        then publishes, and a shutdown in between printed a traceback ("publish() to a closed
+        topic", seen by move_base_worlds.test).  The hooks of on_shutdown run before the topics close."""
+        server = self.server.action_server
+        with server.lock:                   # waits for a status publish in flight
+            server.started = False          # publish_status_async returns at once from now on
+        if server.status_timer is not None:
+            server.status_timer.shutdown()
 
     def on_simple_goal(self, msg):
         """RViz's 2D Nav Goal: forward it to our own action server, as move_base does."""
