@@ -57,8 +57,8 @@ class RvizClick(unittest.TestCase):
         self.clicked = []
         self.goals = []
         self.truth = None
-        # The first Publish Point and 2D Nav Goal tools of the config (their shortcuts c and g) and
-        # the robot they drive (multi_robot_rviz_click.test: the omni robot of two).
+        # The topics of the Publish Point and 2D Nav Goal tools the shortcuts c and g select (RViz
+        # takes the last tool of a kind: multi_robot_rviz_click.test's mecanum robot) and the robot.
         rospy.Subscriber(rospy.get_param('~clicked_topic', '/clicked_point'), PointStamped, self.clicked.append)
         rospy.Subscriber(rospy.get_param('~goal_topic', '/move_base_simple/goal'), PoseStamped, self.goals.append)
         rospy.Subscriber(rospy.get_param('~truth_topic', 'simulator/ground_truth'), Odometry,
