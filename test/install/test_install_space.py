@@ -55,7 +55,7 @@ def test_run_scenarios_finds_the_worlds(tmp_path):
 
 def test_installed_scripts_start():
     bin_dir = os.path.join(PREFIX, 'lib', 'omni_nav')
-    for tool in ('run_scenarios', 'tune_pid', 'step_report', 'estimate_model'):
+    for tool in ('run_scenarios', 'tune_pid', 'step_report', 'estimate_model', 'robot_description'):
         out = subprocess.run([os.path.join(bin_dir, tool), '--help'], capture_output=True, text=True, timeout=120)
         assert out.returncode == 0, (tool, out.stderr[-400:])
     out = subprocess.run([os.path.join(bin_dir, 'tune_pid'), '--robot', 'omni'], capture_output=True, text=True,
