@@ -5,7 +5,7 @@ import threading
 
 import pytest
 
-from omni_nav.ros.realtime import make_thread_realtime, synchronous_publisher, tighten_switch_interval
+from omni_nav.ros.realtime import make_thread_realtime, tighten_switch_interval
 
 
 def in_thread(func):
@@ -44,11 +44,3 @@ def test_switch_interval():
         assert sys.getswitchinterval() == pytest.approx(0.0005)
     finally:
         sys.setswitchinterval(before)
-
-
-def test_synchronous_publisher_has_no_queue_thread_and_no_warning(recwarn):
-    from std_msgs.msg import Float64
-    pub = synchronous_publisher('/omni_nav_test_sync', Float64)
-    assert pub.impl.queue_size is None
-    assert not [w for w in recwarn if issubclass(w.category, SyntaxWarning)]
-    pub.unregister()

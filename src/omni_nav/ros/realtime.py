@@ -4,30 +4,21 @@ Measured with the whole stack in the simulator (bench/bench_ros.py, README "Comp
 cmd_vel period at a receiver scattered for two reasons: the loop thread woke on time but waited
 for the interpreter lock that another thread of the node held (CPython hands it over only every
 ``sys.getswitchinterval()``, 5 ms by default), and each message then waited for the publisher's
-queue thread to write it.  :func:`tighten_switch_interval` shortens the first wait; publishing
-from the loop thread itself (``queue_size=None``, see :func:`synchronous_publisher`) removes the
-second.  :func:`make_thread_realtime` optionally gives the loop thread a SCHED_FIFO priority,
+queue thread to write it.  :func:`tighten_switch_interval` shortens the first wait.  Writing from
+the loop thread itself (``queue_size=None``) was measured with the rest and then taken back: in one
+clean-clone CI run the controller stopped answering the lockstep clock (navigation.test), and a
+synchronous write blocks the loop whenever a subscriber's socket is full.
+:func:`make_thread_realtime` optionally gives the loop thread a SCHED_FIFO priority,
 which only a loaded host needs and only a permitted user (root, or ``rtprio`` in
 /etc/security/limits.conf) gets.
 """
 import os
 import sys
-import warnings
-
-import rospy
 
 
 def tighten_switch_interval(seconds):
     """Hand the interpreter lock to a waiting thread after ``seconds`` instead of 5 ms."""
     sys.setswitchinterval(seconds)
-
-
-def synchronous_publisher(topic, msg_class, **kwargs):
-    """A Publisher that writes from the calling thread (no queue thread between the loop and the
-    socket).  rospy warns about a missing queue size; here it is left out on purpose."""
-    with warnings.catch_warnings():
-        warnings.simplefilter('ignore', SyntaxWarning)
-        return rospy.Publisher(topic, msg_class, queue_size=None, **kwargs)
 
 
 def make_thread_realtime(priority):

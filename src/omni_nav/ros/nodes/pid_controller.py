@@ -52,7 +52,7 @@ from omni_nav.core.position_controller import (AXES, MOVING, ControllerParams, P
 from omni_nav.core.robot import load_robot
 from omni_nav.ros import conversions as conv
 from omni_nav.ros.params import ParamError, get_float, run_node, shutting_down
-from omni_nav.ros.realtime import make_thread_realtime, synchronous_publisher, tighten_switch_interval
+from omni_nav.ros.realtime import make_thread_realtime, tighten_switch_interval
 from omni_nav.ros.waiting import Ticker
 
 STALE = 'stale_pose'
@@ -92,8 +92,7 @@ class PidControllerNode:
         self.last_tick = None
         self.status = None
         self.controller = PositionController(ControllerParams(kp=robot.kp, ki=robot.ki, kd=robot.kd))
-        # Written from the control thread itself: no queue thread between the tick and the socket.
-        self.cmd_pub = synchronous_publisher('cmd_vel', conv.Twist, tcp_nodelay=True)
+        self.cmd_pub = rospy.Publisher('cmd_vel', conv.Twist, queue_size=10, tcp_nodelay=True)
         self.status_pub = rospy.Publisher('~status', String, queue_size=1, latch=True)
         self.target_pub = rospy.Publisher('~target', PoseStamped, queue_size=10, latch=True)
         self.target = None
