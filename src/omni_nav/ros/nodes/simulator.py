@@ -171,7 +171,8 @@ class SimRobot:
                 if self.cmd_elapsed > cmd_timeout:
                     self.cmd[:] = 0.0
                 self.sim.advance(self.cmd, step_s)
-                self.wheel_angles += self.kinematics.wheel_speeds(self.sim.plant.velocity_body) * step_s
+                if self.joint_pub is not None:      # the wheels turn only for someone listening
+                    self.wheel_angles += self.kinematics.wheel_speeds(self.sim.plant.velocity_body) * step_s
             self.cmd_elapsed += step_s
 
     def publish_joints(self, stamp):
@@ -292,7 +293,8 @@ class SimulatorNode:
         self.static_transforms = []
         self.laser_tf = bool(rospy.get_param('~laser_tf', True))
         joint_rate = get_float('joint_states_rate', 30.0, minimum=0.0)
-        self.joint_period = int(round(self.pose_rate / joint_rate)) if joint_rate > 0 else 0   # in mocap samples
+        # In mocap samples; a rate above the mocap's publishes with every sample.
+        self.joint_period = max(1, int(round(self.pose_rate / joint_rate))) if joint_rate > 0 else 0
         self.answered = threading.Condition()
         self.gates = {}                           # lockstep's, below; cmd_vel may come before
         scene = Scene(getattr(world, 'moving', ()) if world is not None else ())
