@@ -147,6 +147,7 @@ class Matrix:
             self.rows['false_stops'].add([result['false_stops']])
             self.rows['false_stops'].notes.append('%.0f s of driving, pose stamps %.1f ms apart at most' % (
                 result['driving_s'], 1e3 * result['pose_gap_max_s']))
+            self.rows['false_stops'].notes.extend(result.get('false_stop_notes', [])[:3])
         else:
             self.report('false_stops', result, 'false_stops')
 

@@ -30,8 +30,8 @@ class Recorder:
         from std_msgs.msg import String
         self.lock = threading.Lock()
         self.poses, self.cmds, self.wheels, self.status = [], [], [], []
-        rospy.Subscriber('pose', PoseStamped, lambda m: self.add(self.poses, m.header.stamp.to_sec()),
-                         queue_size=100, tcp_nodelay=True)
+        rospy.Subscriber('pose', PoseStamped, self.on_pose, queue_size=100, tcp_nodelay=True)
+        self.pose_walls = []
         rospy.Subscriber('cmd_vel', Twist, lambda m: self.add(
             self.cmds, (rospy.get_time(), abs(m.linear.x) + abs(m.linear.y) + abs(m.angular.z))),
             queue_size=100, tcp_nodelay=True)
@@ -39,6 +39,19 @@ class Recorder:
             self.wheels, (m.header.stamp.to_sec(), max(abs(v) for v in m.velocity))), queue_size=100)
         rospy.Subscriber('pid_controller/status', String, lambda m: self.add(
             self.status, (rospy.get_time(), m.data)), queue_size=100)
+
+    def on_pose(self, msg):
+        with self.lock:
+            self.poses.append(msg.header.stamp.to_sec())
+            self.pose_walls.append(time.monotonic())
+
+    def clock_factor(self, t, span=0.1):
+        """Sim seconds per wall second over the poses stamped in [t - span, t] (arrival times)."""
+        with self.lock:
+            pairs = [(s, w) for s, w in zip(self.poses, self.pose_walls) if t - span <= s <= t]
+        if len(pairs) < 2 or pairs[-1][1] <= pairs[0][1]:
+            return math.inf
+        return (pairs[-1][0] - pairs[0][0]) / (pairs[-1][1] - pairs[0][1])
 
     def add(self, series, item):
         with self.lock:
@@ -83,7 +96,8 @@ def pose_loss(outages):
     Shuttle((0.2, -1.2, 0.0), (1.8, -1.2, 0.0), 1.5)
     sleep_until(outages[-1][0] + outages[-1][1] + 2.0)
     poses, cmds, _, status = rec.copy()
-    out = {'stop_s': [], 'resume_s': [], 'false_stops': 0, 'driving_s': 0.0, 'not_moving': 0}
+    out = {'stop_s': [], 'resume_s': [], 'false_stops': 0, 'driving_s': 0.0, 'not_moving': 0,
+           'false_stop_notes': []}
     for begin, length in outages:
         last = max((s for s in poses if s < begin), default=None)
         before = [c for c in cmds if last is not None and last - 0.03 <= c[0] <= last]
@@ -101,6 +115,9 @@ def pose_loss(outages):
     for t, value in status:
         if value == 'stale_pose' and not any(b - 0.01 <= t <= b + d + 0.1 for b, d in outages):
             out['false_stops'] += 1
+            newest = max((s for s in poses if s <= t), default=-math.inf)
+            out['false_stop_notes'].append('at %.2f s: newest pose %.0f ms old, clock x%.1f of wall time' % (
+                t, 1e3 * (t - newest), rec.clock_factor(t)))
     out['driving_s'] = rospy.get_time() - start - sum(d for _, d in outages)
     out['pose_gap_max_s'] = max((b - a for a, b in zip(poses, poses[1:])
                                  if not any(o <= b <= o + d + 0.01 for o, d in outages)), default=0.0)

@@ -6,7 +6,8 @@ pose at 120 Hz, a LaserScan at 7 Hz ray-cast against the world (static map
 plus unmapped obstacles), tf map -> base_link -> laser.  The footprint is
 checked against the world; collisions are published and logged.  With
 ``/use_sim_time`` it owns the clock: it publishes ``/clock`` and runs at
-``~rate_factor`` times real time.
+``~rate_factor`` times real time; a late step slows the clock down rather than
+racing to catch up (sim.pacing).
 
 | parameter | default | meaning |
 |---|---|---|
@@ -63,6 +64,7 @@ plugs back its USB cable); publishes ``pose``
 hardware; vesc_driver publishes them with it), ``~world_map`` (OccupancyGrid of
 everything the lidar can see, latched), tf, and ``/clock`` in sim time.
 """
+import math
 import threading
 import time
 
@@ -84,6 +86,7 @@ from omni_nav.sim.faults import DelayLine, Faults
 from omni_nav.sim.lidar import LidarSpec
 from omni_nav.sim.lockstep import Gate, is_instant
 from omni_nav.sim.moving import Scene
+from omni_nav.sim.pacing import Pacer
 from omni_nav.sim.plant import KinematicPlant
 from omni_nav.sim.simulation import Simulation
 from omni_nav.sim.world import load_world
@@ -383,7 +386,11 @@ class SimulatorNode:
                 raise
 
     def _loop(self):
-        wall0 = time.monotonic()
+        # In sim time a late step slips the schedule (at most one mocap period is made up at
+        # once): a clock racing to catch up would make every node's poses look late.
+        pacer = Pacer(time.monotonic(), self.rate_factor if self.sim_time else 1.0,
+                      1.0 / self.pose_rate if self.sim_time else math.inf)
+        reported_slip = 0.0
         t0 = 0.0 if self.sim_time else rospy.get_time()
         step = 0
         next_scan = 0.0
@@ -421,9 +428,14 @@ class SimulatorNode:
                 self.clock_pub.publish(Clock(clock=rospy.Time.from_sec(now)))
             if self.gates:
                 self.hold_clock()
-            wait = wall0 + sim_s / (self.rate_factor if self.sim_time else 1.0) - time.monotonic()
+            wait = pacer.wait(sim_s, time.monotonic())
             if wait > 0:
                 time.sleep(wait)
+            elif pacer.slipped_s > reported_slip + 1.0:
+                reported_slip = pacer.slipped_s
+                rospy.logwarn_throttle(10.0, 'simulator: %.1f s behind x%.2f real time so far (a loaded host or '
+                                       'lockstep waits); the clock slows down, it does not race to catch up'
+                                       % (pacer.slipped_s, self.rate_factor))
 
     def expect_ticks(self, sim_s, now):
         """Lockstep: pid_controller and spatial_horizon tick at multiples of their periods."""
