@@ -27,9 +27,13 @@ class Recorder:
     def __init__(self):
         from geometry_msgs.msg import PoseStamped, Twist
         from sensor_msgs.msg import JointState
+        from rosgraph_msgs.msg import Log
         from std_msgs.msg import String
         self.lock = threading.Lock()
         self.poses, self.cmds, self.wheels, self.status = [], [], [], []
+        self.stop_reasons = []          # (stamp, text) of pid_controller's "stopping" warnings
+        rospy.Subscriber('/rosout', Log, lambda m: self.add(self.stop_reasons, (m.header.stamp.to_sec(), m.msg))
+                         if m.name.endswith('pid_controller') and 'stopping' in m.msg else None, queue_size=100)
         rospy.Subscriber('pose', PoseStamped, self.on_pose, queue_size=100, tcp_nodelay=True)
         self.pose_walls = []
         rospy.Subscriber('cmd_vel', Twist, lambda m: self.add(
@@ -116,8 +120,10 @@ def pose_loss(outages):
         if value == 'stale_pose' and not any(b - 0.01 <= t <= b + d + 0.1 for b, d in outages):
             out['false_stops'] += 1
             newest = max((s for s in poses if s <= t), default=-math.inf)
-            out['false_stop_notes'].append('at %.2f s: newest pose %.0f ms old, clock x%.1f of wall time' % (
-                t, 1e3 * (t - newest), rec.clock_factor(t)))
+            why = [text for stamp, text in rec.stop_reasons if t - 0.2 <= stamp <= t]
+            out['false_stop_notes'].append('at %.2f s: newest pose here %.0f ms old, clock x%.1f of wall time, '
+                                           '"%s"' % (t, 1e3 * (t - newest), rec.clock_factor(t),
+                                                     why[-1] if why else 'no warning'))
     out['driving_s'] = rospy.get_time() - start - sum(d for _, d in outages)
     out['pose_gap_max_s'] = max((b - a for a, b in zip(poses, poses[1:])
                                  if not any(o <= b <= o + d + 0.01 for o, d in outages)), default=0.0)
