@@ -150,6 +150,20 @@ def test_search_is_optimal_and_paths_are_valid(seed, use_astar):
             assert passable[r0, c1] and passable[r1, c0]         # no corner cutting
 
 
+@pytest.mark.parametrize('use_astar', [True, False])
+def test_search_runs_along_the_grid_edges(use_astar):
+    """The search's frame of impassable cells is not part of the grid: one row, one column and
+    a start on the goal all work, and the path never leaves the grid."""
+    row = np.ones((1, 7))
+    assert search(row, (0, 0), (0, 6), use_astar)[:2] == (6.0, [(0, c) for c in range(7)])
+    column = np.ones((5, 1))
+    assert search(column, (4, 0), (0, 0), use_astar)[:2] == (4.0, [(r, 0) for r in range(4, -1, -1)])
+    assert search(np.ones((3, 3)), (1, 1), (1, 1), use_astar)[:2] == (0.0, [(1, 1)])
+    walled = np.ones((3, 3))
+    walled[1, :] = -1.0
+    assert search(walled, (0, 0), (2, 2), use_astar)[:2] == (math.inf, [])
+
+
 def arena_planner(**params):
     data = np.zeros((60, 80), dtype=np.int8)
     data[0, :] = data[-1, :] = data[:, 0] = data[:, -1] = 100
