@@ -5,7 +5,7 @@ import threading
 
 import pytest
 
-from omni_nav.ros.realtime import make_thread_realtime, tighten_switch_interval
+from omni_nav.ros.realtime import Writer, make_thread_realtime, tighten_switch_interval
 
 
 def in_thread(func):
@@ -44,3 +44,64 @@ def test_switch_interval():
         assert sys.getswitchinterval() == pytest.approx(0.0005)
     finally:
         sys.setswitchinterval(before)
+
+
+class BlockingSink:
+    """A subscriber's socket: ``write`` blocks while ``full`` is set, and records what it wrote."""
+
+    def __init__(self):
+        self.written = []
+        self.free = threading.Event()
+        self.free.set()
+        self.more = threading.Condition()
+
+    def write(self, msg):
+        self.free.wait()
+        with self.more:
+            self.written.append(msg)
+            self.more.notify_all()
+
+    def wait_for(self, count, timeout=10.0):
+        with self.more:
+            return self.more.wait_for(lambda: len(self.written) >= count, timeout)
+
+
+def test_the_writer_delivers_in_order_and_never_blocks_the_loop():
+    sink, running = BlockingSink(), [True]
+    writer = Writer(sink.write, 0, lambda: running[0], depth=3)
+    try:
+        for k in range(5):
+            writer.publish(k)
+        assert sink.wait_for(1)
+        sink.free.clear()                                  # the socket is full from here on
+        assert sink.wait_for(len(sink.written))            # whatever was written before stays
+        before = list(sink.written)
+        for k in range(5, 105):                            # the loop goes on: nothing blocks it
+            writer.publish(k)
+        sink.free.set()
+        assert sink.wait_for(len(before) + 1)
+        assert sink.written == sorted(sink.written)        # in order
+        assert sink.written[-1] == 104                     # the newest is delivered
+        assert len(sink.written) <= len(before) + 1 + 3    # a blocked write and 3 queued at most
+    finally:
+        running[0] = False
+        sink.free.set()
+        writer.thread.join(2.0)
+    assert not writer.thread.is_alive()
+
+
+def test_the_writer_thread_takes_the_priority_or_says_why_not():
+    policies, running, wrote = [], [True], threading.Event()
+
+    def write(_msg):
+        policies.append(os.sched_getscheduler(0))
+        wrote.set()
+    writer = Writer(write, 10, lambda: running[0])
+    writer.publish('first')
+    assert wrote.wait(5.0)
+    running[0] = False
+    writer.thread.join(2.0)
+    if writer.refused is None:
+        assert policies == [os.SCHED_FIFO]
+    else:
+        assert 'rtprio' in writer.refused and policies == [os.SCHED_OTHER]

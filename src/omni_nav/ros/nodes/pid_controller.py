@@ -19,7 +19,7 @@ delay; core.pose_watchdog), and the robot drives again with the next fresh pose.
 | ~trajectory_length | 600 | poses kept in ``~trajectory`` (sampled at 5 Hz) |
 | ~speed_limit_timeout | 0.5 | a ``speed_limit``, ``bend_speed_limit``, ``reference_speed`` older is void [s] |
 | ~switch_interval | 0.0005 | the interpreter hands its lock to the control thread after this long [s] (ros.realtime) |
-| ~realtime_priority | 0 | SCHED_FIFO priority of the control thread, 0 = normal scheduling (needs root or rtprio) |
+| ~realtime_priority | 0 | SCHED_FIFO priority of the control loop and its cmd_vel writer, 0 = normal (root or rtprio) |
 | kp_x ... switch_distance_m | cfg/PositionController.cfg | dynamic_reconfigure, see README |
 
 Topics: subscribes ``setpoint`` (PoseStamped), ``speed_limit`` (std_msgs/Float64
@@ -52,7 +52,7 @@ from omni_nav.core.position_controller import (AXES, MOVING, ControllerParams, P
 from omni_nav.core.robot import load_robot
 from omni_nav.ros import conversions as conv
 from omni_nav.ros.params import ParamError, get_float, run_node, shutting_down
-from omni_nav.ros.realtime import make_thread_realtime, tighten_switch_interval
+from omni_nav.ros.realtime import Writer, make_thread_realtime, tighten_switch_interval
 from omni_nav.ros.waiting import Ticker
 
 STALE = 'stale_pose'
@@ -92,7 +92,15 @@ class PidControllerNode:
         self.last_tick = None
         self.status = None
         self.controller = PositionController(ControllerParams(kp=robot.kp, ki=robot.ki, kd=robot.kd))
-        self.cmd_pub = rospy.Publisher('cmd_vel', conv.Twist, queue_size=10, tcp_nodelay=True)
+        if self.realtime_priority > 0:      # written at the loop's priority, never by the loop
+            self.cmd_pub = Writer(self.closing_quietly(rospy.Publisher('cmd_vel', conv.Twist, queue_size=None,
+                                                                       tcp_nodelay=True).publish),
+                                  self.realtime_priority, lambda: not shutting_down(), name='cmd_vel_writer')
+            if self.cmd_pub.refused:
+                rospy.logwarn('pid_controller: cmd_vel writer at priority %d refused: %s', self.realtime_priority,
+                              self.cmd_pub.refused)
+        else:
+            self.cmd_pub = rospy.Publisher('cmd_vel', conv.Twist, queue_size=10, tcp_nodelay=True)
         self.status_pub = rospy.Publisher('~status', String, queue_size=1, latch=True)
         self.target_pub = rospy.Publisher('~target', PoseStamped, queue_size=10, latch=True)
         self.target = None
@@ -119,6 +127,17 @@ class PidControllerNode:
         threading.Thread(target=self.control_loop, name='control_loop', daemon=True).start()
         rospy.Timer(rospy.Duration(0.2), self.on_trajectory_timer)
         self.publish_status(self.controller.status)            # last: the node is up
+
+    @staticmethod
+    def closing_quietly(publish):
+        """``publish``, except that a publisher closed by the shutdown is not an error."""
+        def write(msg):
+            try:
+                publish(msg)
+            except rospy.ROSException:
+                if not shutting_down():
+                    raise
+        return write
 
     @staticmethod
     def forget_other_robots_gains(robot):
