@@ -71,6 +71,21 @@ else()
   )
 endif()
 
+# bench_compute's in-process reference: the C++ GlobalPlanner and navfn on the benchmark map.
+find_package(global_planner QUIET)
+find_package(navfn QUIET)
+if(global_planner_FOUND AND navfn_FOUND AND costmap_2d_FOUND AND roscpp_FOUND)
+  message(STATUS "omni_nav: building planner_timing (GlobalPlanner and navfn for bench_compute)")
+  add_executable(planner_timing src/planner_timing/planner_timing.cpp)
+  target_include_directories(planner_timing SYSTEM PRIVATE
+    ${global_planner_INCLUDE_DIRS} ${navfn_INCLUDE_DIRS} ${costmap_2d_INCLUDE_DIRS} ${roscpp_INCLUDE_DIRS})
+  target_link_libraries(planner_timing
+    ${global_planner_LIBRARIES} ${navfn_LIBRARIES} ${costmap_2d_LIBRARIES} ${roscpp_LIBRARIES})
+  install(TARGETS planner_timing RUNTIME DESTINATION ${CATKIN_PACKAGE_BIN_DESTINATION})
+else()
+  message(STATUS "omni_nav: planner_timing NOT built (needs global_planner, navfn, costmap_2d, roscpp)")
+endif()
+
 install(DIRECTORY cfg launch maps rviz
   DESTINATION ${CATKIN_PACKAGE_SHARE_DESTINATION}
 )

@@ -28,6 +28,7 @@ from omni_nav.core.vfh import VfhFilter, VfhParams, line_costs, line_costs_loop
 from omni_nav.sim.lidar import Lidar
 from omni_nav.sim.runner import Scenario, run_scenario
 from omni_nav.sim.world import load_world
+from omni_nav.tools.cpp_planners import time_cpp_planners
 
 MAPS = os.path.join(os.path.dirname(__file__), '..', 'maps')
 
@@ -53,8 +54,8 @@ def movingai(full):
     return rows
 
 
-def random_map(seed=7, size=1000, rectangles=250):
-    """The issue's benchmark map: 0.05 m cells, 250 random rectangles, inflated."""
+def random_costs(seed=7, size=1000, rectangles=250):
+    """The issue's benchmark map: 0.05 m cells, 250 random rectangles, inflated (costmap_2d costs)."""
     rng = np.random.default_rng(seed)
     lethal = np.zeros((size, size), dtype=bool)
     for _ in range(rectangles):
@@ -62,31 +63,21 @@ def random_map(seed=7, size=1000, rectangles=250):
         h, w = rng.integers(5, 40, 2)
         lethal[r:r + h, c:c + w] = True
     lethal[:30, :30] = lethal[-30:, -30:] = False
-    costs = inflate(lethal, np.zeros_like(lethal), 0.05, 0.25, 0.55, 10.0)
+    return inflate(lethal, np.zeros_like(lethal), 0.05, 0.25, 0.55, 10.0), lethal
+
+
+def random_map():
+    """That map as omni_nav's planner prices it: (cost multiplier, lethal cells)."""
+    costs, lethal = random_costs()
     return cost_multiplier(costs, PlannerParams()), lethal
 
 
-def planner_footprint_1000():
-    """GlobalPlanner on the same map: cost update (a new heading or observed obstacles) and
-    one make_plan, inflating the inscribed circle vs the mecanum footprint's configuration space."""
-    _, lethal = random_map()
-    grid = GridMap(np.where(lethal, 100, 0).astype(np.int8), 0.05, (0.0, 0.0, 0.0))
-    robot = load_robot('mecanum')
-    out = []
-    for label, footprint in (('inscribed circle (GlobalPlanner)', ()),
-                             ('mecanum footprint C-space', tuple(robot.footprint))):
-        planner = GlobalPlanner(PlannerParams(inscribed_radius_m=robot.inscribed_radius_m + 0.05,
-                                              footprint=footprint))
-        planner.set_map(grid)
-        update = median_time(lambda: planner.set_params(planner.params), 1, repeat=5)
-        plan = median_time(lambda: planner.plan((0.5, 0.5, 0.0), (49.45, 49.45, 0.0)), 1, repeat=5)
-        out.append((label, update, plan, planner.plan((0.5, 0.5, 0.0), (49.45, 49.45, 0.0)).length_m))
-    return out
+CORNERS = (10, 10), (989, 989)
 
 
 def planners_1000():
     mult, _ = random_map()
-    start, goal = (10, 10), (989, 989)
+    start, goal = CORNERS
     search(mult, start, goal)    # compile
     out = []
     for label, astar in (('omni_nav A* (numba)', True), ('omni_nav Dijkstra (numba)', False)):
@@ -202,10 +193,20 @@ def main():
     print('\n### Global planner: 1000 x 1000 cells (0.05 m), 250 random rectangles, inflated, corner to corner\n')
     print('| planner | median [ms] | path cost | cells expanded |')
     print('|---|---|---|---|')
-    for label, t, cost, expanded in planners_1000():
+    ours = planners_1000()
+    for label, t, cost, expanded in ours:
         print('| %s | %.1f | %.1f | %s |' % (label, t * 1e3, cost, expanded if expanded is not None else '-'))
-    print('| C++ GlobalPlanner / navfn, quoted from issue 16 (same map, a hand-built navigation; not measured by '
-          'this bench) | 50.1 / 31.8 | | |')
+    cpp = time_cpp_planners(random_costs()[0], 0.05, *CORNERS, repeats=5)
+    if isinstance(cpp, str):
+        print('| C++ GlobalPlanner / navfn, quoted from issue 16 (%s) | 50.1 / 31.8 | | |' % cpp)
+    else:
+        for label, t, length in cpp:
+            print('| C++ %s (ros-planning/navigation, in process; its own cost function, path %.2f m) | %.1f | - '
+                  '| - |' % (label, length, t * 1e3))
+        astar = ours[0][1]
+        print('\nSame map, same run: omni_nav A* = %s (each planner\'s make_plan from start to goal, path '
+              'included; omni_nav\'s shortcuts and resampling are in the next table).'
+              % ', '.join('%.2fx %s' % (astar / t, label) for label, t, _ in cpp))
     print('\n### GlobalPlanner on that map: inscribed circle vs footprint configuration space\n')
     print('Cost update = what a new start heading or a merge of observed obstacles costs; make_plan = A*, '
           'shortcuts and resampling, corner to corner.\n')

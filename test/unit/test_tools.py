@@ -277,3 +277,21 @@ def test_estimate_model_reads_stamped_commands_from_a_bag(tmp_path, capsys):
     for axis, name in enumerate(('x', 'y', 'theta')):
         assert k[axis] == pytest.approx(TRUE[name][0], rel=0.05)
         assert tau[axis] == pytest.approx(TRUE[name][1], rel=0.05)
+
+
+def test_the_cpp_planners_plan_round_a_wall_where_they_are_built():
+    """tools.cpp_planners (bench_compute's in-process C++ reference) on a small walled grid."""
+    from omni_nav.tools.cpp_planners import executable, time_cpp_planners
+    if executable() is None:
+        pytest.skip('planner_timing not built: ros-planning/navigation (global_planner, navfn) not found')
+    costs = np.zeros((60, 60), dtype=np.uint8)
+    costs[10:60, 29:31] = 254                      # a wall from the top edge down to row 10
+    result = time_cpp_planners(costs, 0.05, (50, 5), (50, 55), repeats=2, port=11395)
+    assert not isinstance(result, str), result
+    assert [label for label, _, _ in result] == ['GlobalPlanner', 'GlobalPlanner, no potential published',
+                                                 'navfn']
+    straight = 50 * 0.05
+    over_the_wall = 2 * math.hypot(25 * 0.05, 41 * 0.05)        # up past the wall's end and down again
+    for label, seconds, length in result:
+        assert seconds > 0
+        assert 0.9 * over_the_wall < length < 1.5 * over_the_wall, (label, length, straight)
