@@ -72,6 +72,24 @@ def random_map():
     return cost_multiplier(costs, PlannerParams()), lethal
 
 
+def planner_footprint_1000():
+    """GlobalPlanner on the same map: cost update (a new heading or observed obstacles) and
+    one make_plan, inflating the inscribed circle vs the mecanum footprint's configuration space."""
+    _, lethal = random_map()
+    grid = GridMap(np.where(lethal, 100, 0).astype(np.int8), 0.05, (0.0, 0.0, 0.0))
+    robot = load_robot('mecanum')
+    out = []
+    for label, footprint in (('inscribed circle (GlobalPlanner)', ()),
+                             ('mecanum footprint C-space', tuple(robot.footprint))):
+        planner = GlobalPlanner(PlannerParams(inscribed_radius_m=robot.inscribed_radius_m + 0.05,
+                                              footprint=footprint))
+        planner.set_map(grid)
+        update = median_time(lambda: planner.set_params(planner.params), 1, repeat=5)
+        plan = median_time(lambda: planner.plan((0.5, 0.5, 0.0), (49.45, 49.45, 0.0)), 1, repeat=5)
+        out.append((label, update, plan, planner.plan((0.5, 0.5, 0.0), (49.45, 49.45, 0.0)).length_m))
+    return out
+
+
 CORNERS = (10, 10), (989, 989)
 
 
