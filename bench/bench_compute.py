@@ -94,7 +94,7 @@ CORNERS = (10, 10), (989, 989)
 
 
 def planners_1000():
-    mult, _ = random_map()
+    mult, lethal = random_map()
     start, goal = CORNERS
     search(mult, start, goal)    # compile
     out = []
@@ -105,6 +105,12 @@ def planners_1000():
             cost, cells, expanded = search(mult, start, goal, astar)
             times.append(time.perf_counter() - t0)
         out.append((label, float(np.median(times)), cost, expanded))
+    planner = GlobalPlanner(PlannerParams())     # the same inflation as random_costs
+    planner.set_map(GridMap(np.where(lethal, 100, 0).astype(np.int8), 0.05, (0.0, 0.0, 0.0)))
+    ends = [planner.grid.cell_to_world(cell[1], cell[0]) + (0.0,) for cell in (start, goal)]
+    plan = median_time(lambda: planner.plan(*ends), 1, repeat=5)
+    out.append(('omni_nav make_plan (A*, shortcuts, resampling; path %.2f m)' % planner.plan(*ends).length_m,
+                plan, math.nan, None))
     try:
         from skimage.graph import MCP_Geometric
         cost_grid = np.where(mult < 0, np.inf, mult)
@@ -213,7 +219,8 @@ def main():
     print('|---|---|---|---|')
     ours = planners_1000()
     for label, t, cost, expanded in ours:
-        print('| %s | %.1f | %.1f | %s |' % (label, t * 1e3, cost, expanded if expanded is not None else '-'))
+        print('| %s | %.1f | %s | %s |' % (label, t * 1e3, '%.1f' % cost if math.isfinite(cost) else '-',
+                                           expanded if expanded is not None else '-'))
     cpp = time_cpp_planners(random_costs()[0], 0.05, *CORNERS, repeats=5)
     if isinstance(cpp, str):
         print('| C++ GlobalPlanner / navfn, quoted from issue 16 (%s) | 50.1 / 31.8 | | |' % cpp)
@@ -221,10 +228,9 @@ def main():
         for label, t, length in cpp:
             print('| C++ %s (ros-planning/navigation, in process; its own cost function, path %.2f m) | %.1f | - '
                   '| - |' % (label, length, t * 1e3))
-        astar = ours[0][1]
-        print('\nSame map, same run: omni_nav A* = %s (each planner\'s make_plan from start to goal, path '
-              'included; omni_nav\'s shortcuts and resampling are in the next table).'
-              % ', '.join('%.2fx %s' % (astar / t, label) for label, t, _ in cpp))
+        for label, mine in ((ours[0][0], ours[0][1]), ('omni_nav make_plan', ours[2][1])):
+            print('\nSame map, same run: %s = %s.' % (label, ', '.join('%.2fx %s' % (mine / t, name)
+                                                                       for name, t, _ in cpp)))
     print('\n### GlobalPlanner on that map: inscribed circle vs footprint configuration space\n')
     print('Cost update = what a new start heading or a merge of observed obstacles costs; make_plan = A*, '
           'shortcuts and resampling, corner to corner.\n')
