@@ -44,7 +44,10 @@ build: debs
 	@cd $(WS) && catkin_make -DPYTHON_EXECUTABLE=$(PYTHON) -DCATKIN_ENABLE_TESTING=ON \
 	  -DCMAKE_BUILD_TYPE=Release > $(BUILD)/catkin_make.log 2>&1 \
 	  || { tail -40 $(BUILD)/catkin_make.log; exit 1; }
-	@echo "== built omni_nav in $(WS)"
+	@# numba compiles each kernel once per source path into its cache; the nodes import the
+	@# workspace's path, so compile it here, not in five nodes at once at the first roslaunch.
+	@$(ENV) $(PYTHON) -c 'from omni_nav.ros.compiled import warm_up; warm_up()'
+	@echo "== built omni_nav in $(WS) (numba kernels in $(NUMBA_CACHE_DIR))"
 
 setup: build
 

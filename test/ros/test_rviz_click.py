@@ -5,7 +5,8 @@ The test starts Xvfb and RViz (software OpenGL) itself, calibrates the view
 by clicking two points with the Publish Point tool (their /clicked_point
 gives the pixel -> map transform), then click-drags the 2D Nav Goal tool at
 a chosen map position and heading, and checks that the simulated robot gets
-there.  A screenshot is saved as a test artefact (~screenshot).  Xvfb, xdotool
+there, and that the costmap display RViz subscribes to (~display_topic) is published.  A
+screenshot is saved as a test artefact (~screenshot).  Xvfb, xdotool
 and rviz are dependencies the Makefile installs: without them the test fails
 with the reason (a skip would count as a pass).
 """
@@ -32,6 +33,13 @@ def xdo(*args):
     out = subprocess.run(['xdotool'] + [str(a) for a in args], env=dict(os.environ, DISPLAY=DISPLAY),
                          capture_output=True, text=True, timeout=30, check=True)
     return out.stdout
+
+
+def rviz_subscriptions():
+    """Topics some RViz node subscribes to, from the master."""
+    import rosgraph
+    _, subscribers, _ = rosgraph.Master('/test_rviz_click').getSystemState()
+    return {topic for topic, nodes in subscribers if any(n.startswith('/rviz') for n in nodes)}
 
 
 class RvizClick(unittest.TestCase):
@@ -95,6 +103,10 @@ class RvizClick(unittest.TestCase):
         p = self.clicked[-1].point
         return p.x, p.y
 
+    @property
+    def display_topic(self):
+        return rospy.get_param('~display_topic', '/local_costmap/display')
+
     def test_nav_goal_click_drives_the_robot(self):
         self.assertTrue(wait_for_clock())
         wid, g = self.window()
@@ -135,6 +147,7 @@ class RvizClick(unittest.TestCase):
             subprocess.run(['import', '-window', 'root', shot], env=dict(os.environ, DISPLAY=DISPLAY),
                            timeout=30, check=False)
         self.assertTrue(reached, 'robot at %r, goal %r' % (self.truth, goal))
+        self.assertIn(self.display_topic, rviz_subscriptions(), 'RViz does not show the costmap display topic')
 
 
 if __name__ == '__main__':

@@ -228,3 +228,28 @@ def test_escape_never_creeps_along_or_into_the_obstacle():
         r = vfh.filter(grid, pose, sub)
         assert r.status != STUCK
         assert r.setpoint.x < pose[0] - 0.01, (sub, r.setpoint)           # farther from the wall
+
+
+def test_the_display_grid_drops_the_inflation_off_the_map_and_nothing_else():
+    """The static layer inflates a wall on the map's edge outwards (the RViz bands outside the
+    arena); the display copy leaves those off-map cells empty, keeps an obstacle seen there,
+    and equals what the stack reads everywhere on the map."""
+    from omni_nav.core.local_costmap import LocalCostmap, LocalCostmapParams
+    static = np.zeros((60, 60), dtype=np.int8)
+    static[:, -2:] = 100                              # the arena wall along the map's right edge, x 2.9..3.0
+    cmap = LocalCostmap(LocalCostmapParams(width_m=3.0, height_m=3.0))
+    cmap.set_static(GridMap(static, 0.05, (0.0, 0.0, 0.0)))
+    angles = np.linspace(-math.pi, math.pi, 360, endpoint=False)
+    ranges = np.full(angles.size, np.inf)
+    beyond = np.argmin(np.abs(angles))               # a return 1.0 m ahead: x 3.5, off the map
+    ranges[beyond] = 1.0
+    cmap.update(ranges, angles, (2.5, 1.5, 0.0), (2.5, 1.5), now=0.0, range_min=0.0)
+    stack, shown = cmap.grid(), cmap.display_grid()
+    xs = stack.origin[0] + (np.arange(stack.data.shape[1]) + 0.5) * stack.resolution
+    off_map = xs > 3.0
+    assert (stack.data[:, off_map & (xs < 3.2)] > 0).all()            # the wall's outward inflation
+    assert (shown.data[:, off_map & (xs < 3.2)] == 0).all()           # not on the display
+    np.testing.assert_array_equal(shown.data[:, ~off_map], stack.data[:, ~off_map])
+    col, row = stack.world_to_cell(3.52, 1.5)
+    assert stack.data[row, col] == 100 and shown.data[row, col] == 100  # a seen obstacle stays
+    assert shown.origin == stack.origin and shown.resolution == stack.resolution

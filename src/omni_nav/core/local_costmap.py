@@ -75,13 +75,13 @@ class LocalCostmap:
         self.costs = np.zeros((self.rows, self.cols), dtype=np.uint8)
         self._grid = None
         self.static_map = None
-        self._static = (None, None)         # (window origin, static lethal mask in the window)
+        self._static = (None, None, None)   # (window origin, static lethal mask, on-map mask)
         self.robots = []                    # [(footprint, (x, y, theta), (vx, vy))] in the map
 
     def set_static(self, grid, occupied_threshold=cm.MAP_OCCUPIED):
         """Use ``grid`` (GridMap, OccupancyGrid values) as the static layer; None removes it."""
         self.static_map = None if grid is None else (grid, occupied_threshold)
-        self._static = (None, None)
+        self._static = (None, None, None)
 
     def set_robots(self, robots):
         """The robots layer: ``[(footprint vertices, pose (x, y, theta), velocity (vx, vy))]`` of the
@@ -109,26 +109,30 @@ class LocalCostmap:
 
     def _static_window(self):
         """The static map's occupied cells sampled at the window's cell centres (cached per origin)."""
+        return self._static_layers()[0]
+
+    def _static_layers(self):
+        """(occupied, on the map) masks of the window's cells, or (None, None) without a static map."""
         if self.static_map is None:
-            return None
+            return None, None
         if self._static[0] != self.origin:
             grid, threshold = self.static_map
             res = self.params.resolution
+            occupied = np.zeros((self.rows, self.cols), dtype=bool)
+            inside = np.zeros((self.rows, self.cols), dtype=bool)
             overlap = aligned_overlap(grid, self.origin, (self.rows, self.cols), res)
             if overlap is not None:         # the usual case: one resolution, origins snapped to it
                 (grid_rows, grid_cols), (rows, cols) = overlap
-                mask = np.zeros((self.rows, self.cols), dtype=bool)
-                mask[rows, cols] = grid.data[grid_rows, grid_cols] >= threshold
-                self._static = (self.origin, mask)
-                return mask
-            xs = self.origin[0] + (np.arange(self.cols) + 0.5) * res
-            ys = self.origin[1] + (np.arange(self.rows) + 0.5) * res
-            col, row = grid.world_to_cell(*np.meshgrid(xs, ys))
-            inside = grid.in_bounds(col, row)
-            mask = np.zeros((self.rows, self.cols), dtype=bool)
-            mask[inside] = grid.data[row[inside], col[inside]] >= threshold
-            self._static = (self.origin, mask)
-        return self._static[1]
+                occupied[rows, cols] = grid.data[grid_rows, grid_cols] >= threshold
+                inside[rows, cols] = True
+            else:
+                xs = self.origin[0] + (np.arange(self.cols) + 0.5) * res
+                ys = self.origin[1] + (np.arange(self.rows) + 0.5) * res
+                col, row = grid.world_to_cell(*np.meshgrid(xs, ys))
+                inside = grid.in_bounds(col, row)
+                occupied[inside] = grid.data[row[inside], col[inside]] >= threshold
+            self._static = (self.origin, occupied, inside)
+        return self._static[1:]
 
     def _roll_to(self, x, y):
         """Re-centre the window on (x, y), keeping what overlaps."""
@@ -185,6 +189,19 @@ class LocalCostmap:
             origin = self.origin or (0.0, 0.0)
             self._grid = GridMap(cm.to_occupancy(self.costs), self.params.resolution, (origin[0], origin[1], 0.0))
         return self._grid
+
+    def display_grid(self):
+        """The window for a display (RViz): as :meth:`grid`, but cells off the static map hold 0
+        unless an obstacle is marked there.  The static layer inflates the map's walls outwards
+        too (costmap_2d does the same), which painted full-colour bands outside the arena; what
+        the stack reads (:meth:`grid`) is unchanged."""
+        grid = self.grid()
+        _, inside = self._static_layers()
+        if inside is None or self.origin is None or inside.all():
+            return grid
+        data = grid.data.copy()
+        data[~inside & (data != cm.OCCUPANCY_LETHAL)] = 0
+        return GridMap(data, grid.resolution, grid.origin)
 
     def obstacle_points(self):
         """World (x, y) of the cell centres currently marked as obstacles."""

@@ -20,8 +20,10 @@ Topics: subscribes ``scan`` (LaserScan) and, with ``~static_layer``, ``map``
 (PoseStamped in the fixed frame: motion capture knows where the other robots
 are before the lidar sees them; their velocity from consecutive poses); tf
 fixed frame -> laser and base frame; publishes ``local_costmap`` (nav_msgs/OccupancyGrid with costmap_2d's
-0..100 / -1 values, in the fixed frame).  A scan that is empty or holds no
-valid range is skipped with a throttled warning.
+0..100 / -1 values, in the fixed frame) and, while someone subscribes, ``~display`` (the same
+without the static layer's inflation off the map, for RViz: costmap_2d's walls inflate outwards
+too and painted bands outside the arena).  A scan that is empty or holds no valid range is
+skipped with a throttled warning.
 """
 import threading
 
@@ -64,6 +66,7 @@ class LocalCostmapNode:
         self.lock = threading.Lock()
         self.stamp = None
         self.pub = rospy.Publisher('local_costmap', OccupancyGrid, queue_size=1, tcp_nodelay=True)
+        self.display_pub = rospy.Publisher('~display', OccupancyGrid, queue_size=1)
         rospy.Subscriber('scan', LaserScan, self.on_scan, queue_size=1)
         if rospy.get_param('~static_layer', True):
             rospy.Subscriber('map', OccupancyGrid, self.on_map, queue_size=1)
@@ -138,7 +141,10 @@ class LocalCostmapNode:
             if self.stamp is None:
                 return
             grid, stamp = self.costmap.grid(), self.stamp
+            shown = self.costmap.display_grid() if self.display_pub.get_num_connections() > 0 else None
         self.pub.publish(conv.occupancy_grid_msg(grid, self.frames.fixed_frame, stamp))
+        if shown is not None:
+            self.display_pub.publish(conv.occupancy_grid_msg(shown, self.frames.fixed_frame, stamp))
 
 
 def main():
