@@ -18,7 +18,7 @@ delay; core.pose_watchdog), and the robot drives again with the next fresh pose.
 | ~clicked_point_topic | /clicked_point | where those points come from (a robot's own topic when several share RViz) |
 | ~trajectory_length | 600 | poses kept in ``~trajectory`` (sampled at 5 Hz) |
 | ~speed_limit_timeout | 0.5 | a ``speed_limit``, ``bend_speed_limit``, ``reference_speed`` older is void [s] |
-| ~switch_interval | 0.0005 | the interpreter hands its lock to the control thread after this long [s] (ros.realtime) |
+| ~switch_interval | 0.0005 with a priority, else 0.005 | the interpreter hands its lock over after this long [s] |
 | ~realtime_priority | 0 | SCHED_FIFO priority of the control loop and its cmd_vel writer, 0 = normal (root or rtprio) |
 | kp_x ... switch_distance_m | cfg/PositionController.cfg | dynamic_reconfigure, see README |
 
@@ -80,8 +80,11 @@ class PidControllerNode:
         self.bend_limit = (math.inf, -math.inf)
         self.reference_speed = (0.0, -math.inf)
         rate = get_float('rate', 100.0, minimum=1.0, maximum=1000.0)
-        tighten_switch_interval(get_float('switch_interval', 0.0005, minimum=1e-5, maximum=0.005))
         self.realtime_priority = int(get_float('realtime_priority', 0, minimum=0, maximum=99))
+        # The real-time settings come as a set: the default node is the one every CI run before
+        # session 8 tested (the lockstep stalls of two later runs are not explained yet).
+        tighten_switch_interval(get_float('switch_interval', 0.0005 if self.realtime_priority > 0 else 0.005,
+                                          minimum=1e-5, maximum=0.005))
         if not 1.0 / rate < self.pose_timeout:
             raise ParamError('~pose_timeout (%g s) must be longer than the control period (%g s)'
                              % (self.pose_timeout, 1.0 / rate))
