@@ -81,8 +81,7 @@ class PidControllerNode:
         self.reference_speed = (0.0, -math.inf)
         rate = get_float('rate', 100.0, minimum=1.0, maximum=1000.0)
         self.realtime_priority = int(get_float('realtime_priority', 0, minimum=0, maximum=99))
-        # The real-time settings come as a set: the default node is the one every CI run before
-        # session 8 tested (the lockstep stalls of two later runs are not explained yet).
+        # The real-time settings come as a set; a normal node keeps CPython's switch interval.
         tighten_switch_interval(get_float('switch_interval', 0.0005 if self.realtime_priority > 0 else 0.005,
                                           minimum=1e-5, maximum=0.005))
         if not 1.0 / rate < self.pose_timeout:
@@ -93,6 +92,7 @@ class PidControllerNode:
         self.pose = None
         self.watchdog = PoseWatchdog(self.pose_timeout, 1.0 / rate)
         self.last_tick = None
+        self.last_cmd = (0.0, 0.0, 0.0)     # the command of the last tick that ran the controller
         self.status = None
         self.controller = PositionController(ControllerParams(kp=robot.kp, ki=robot.ki, kd=robot.kd))
         if self.realtime_priority > 0:      # written at the loop's priority, never by the loop
@@ -305,12 +305,17 @@ class PidControllerNode:
         self.last_tick = now
         pose = self.newest_pose(now)
         if pose is None:
-            self.cmd_pub.publish(conv.twist_msg((0.0, 0.0, 0.0)))
+            self.last_cmd = (0.0, 0.0, 0.0)
+            self.cmd_pub.publish(conv.twist_msg(self.last_cmd))
             if self.pose is not None:
                 self.warn_stale()
             self.publish_status(STALE if self.pose is not None else self.controller.status)
             return
         if dt <= 0.0:
+            # A late loop catching up runs two ticks at one clock reading.  Each tick still
+            # answers (the same command again): a lockstep simulator holds its clock for it, and
+            # skipping it stalled the clock for the wall time-out at every catch-up.
+            self.cmd_pub.publish(conv.twist_msg(self.last_cmd))
             return
         fresh = [value for value, received in (self.speed_limit, self.bend_limit)
                  if now - received <= self.speed_limit_timeout]
@@ -318,6 +323,7 @@ class PidControllerNode:
         reference, received = self.reference_speed
         self.controller.set_reference_speed(reference if now - received <= self.speed_limit_timeout else 0.0)
         out = self.controller.update(pose, dt)
+        self.last_cmd = out.cmd_body
         self.cmd_pub.publish(conv.twist_msg(out.cmd_body))
         self.publish_status(out.status)
         target = self.controller.active_waypoint
