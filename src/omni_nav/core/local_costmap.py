@@ -197,7 +197,7 @@ class LocalCostmap:
         the stack reads (:meth:`grid`) is unchanged."""
         grid = self.grid()
         _, inside = self._static_layers()
-        if inside is None or self.origin is None or inside.all():
+        if inside is None or inside.all():
             return grid
         data = grid.data.copy()
         data[~inside & (data != cm.OCCUPANCY_LETHAL)] = 0

@@ -6,8 +6,9 @@ until ``wall0 + sim_s / rate_factor`` -- makes the lag up by running the next
 steps back to back: sim time then races ahead of the wall clock in a burst, and
 every node's wall-time transport delay grows by the burst's factor in sim time.
 A pose that arrives 10 ms (wall) after the clock, during a burst at 8x, is 80 ms
-late in sim time, and pid_controller's 50 ms pose watchdog stops the robot for
-a fault that only the simulator made (fault matrix, "poses in time, no fault").
+late in sim time, and pid_controller's 50 ms pose watchdog would stop the robot
+for a fault that only the simulator made (one suspect of a false stop in the
+fault matrix's "poses in time, no fault"; not reproduced on demand).
 
 :class:`Pacer` lets the schedule slip instead: at most ``max_lag_s`` of sim time
 is made up at once; beyond that the clock runs slower than asked, never faster.
